@@ -1,0 +1,53 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# redplan — planner for reconfigurable multi-robot missions.
+# One static library per folder; the link graph is the dependency graph (docs/architecture.md):
+#   common -> orgmodel -> cp/mission -> cp/temporal -> cp/plan -> flow -> propagators -> cp/model -> search -> app
+cmake_minimum_required(VERSION 3.25)
+project(redplan VERSION 0.1.0 LANGUAGES CXX)
+add_compile_definitions(REDPLAN_VERSION="${PROJECT_VERSION}")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(REDPLAN_FUZZ "Build the libFuzzer targets (needs clang)" ON)
+option(REDPLAN_TESTS "Build the tests" ON)
+
+include(cmake/dependencies.cmake)
+include(cmake/redplan_library.cmake)
+
+# Libraries in dependency order. A folder may only link what stands to its left.
+# Third-party libraries are PRIVATE unless a public header exposes them.
+redplan_library(redplan_common      common
+  PRIVATE_DEPS fmt::fmt)
+redplan_library(redplan_orgmodel    orgmodel     DEPS redplan_common
+  PRIVATE_DEPS PkgConfig::raptor2 tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt)
+redplan_library(redplan_mission     cp/mission   DEPS redplan_orgmodel Eigen3::Eigen
+  PRIVATE_DEPS pugixml::pugixml fmt::fmt)
+redplan_library(redplan_temporal    cp/temporal  DEPS redplan_mission
+  PRIVATE_DEPS fmt::fmt)
+redplan_library(redplan_plan        cp/plan      DEPS redplan_temporal
+  PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt pugixml::pugixml)
+redplan_library(redplan_flow        flow         DEPS redplan_common
+  PRIVATE_DEPS glpk::glpk fmt::fmt)
+redplan_library(redplan_propagators propagators  DEPS redplan_flow redplan_temporal gecode::gecode
+  PRIVATE_DEPS fmt::fmt)
+redplan_library(redplan_model       cp/model     DEPS redplan_propagators redplan_plan gecode::gecode
+  PRIVATE_DEPS fmt::fmt)
+redplan_library(redplan_search      search       DEPS redplan_model gecode::gecode
+  PRIVATE_DEPS fmt::fmt nlohmann_json::nlohmann_json)
+
+add_subdirectory(app)
+add_subdirectory(benchmarks)
+
+if(REDPLAN_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+  if(REDPLAN_FUZZ AND EXISTS ${PROJECT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+    add_subdirectory(fuzz)
+  endif()
+endif()

@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Process exit codes of the `redplan` executable, shared by every subcommand.
+#pragma once
+
+namespace redplan {
+
+/// What a subcommand's exit status means. Infeasible is a normal answer, not an error.
+enum class ExitCode : int {
+  Ok = 0,             ///< success: plan found, plan valid, model/mission fine
+  NegativeResult = 1, ///< proved infeasible (solve) or violations found (verify)
+  BadInput = 2,       ///< malformed or inconsistent input; diagnostics printed
+  LimitNoPlan = 3,    ///< limit reached before any plan was found
+  InternalError = 4,  ///< a bug: an invariant broke (please report)
+};
+
+}  // namespace redplan

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages redplan builds and tests with. Idempotent: asks apt only for
+# what is missing, and only runs `apt-get update` when something is missing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libgecode-dev            # CP solver (6.2)
+  libeigen3-dev            # distance / travel-time matrices
+  libsuitesparse-dev       # AMD/COLAMD orderings used by GLPK
+  libglpk-dev              # LP/MIP backend of flow/
+  libraptor2-dev           # RDF/XML parser for OWL ontologies
+  libpugixml-dev           # mission XML
+  libtomlplusplus-dev      # TOML organisation models and config files
+  nlohmann-json3-dev       # plan files, --json output
+  libcli11-dev             # command line
+  libfmt-dev               # formatting
+  doctest-dev              # unit tests
+  clang libclang-rt-14-dev # libFuzzer targets run inside `make test`
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+sudo=""
+[ "$(id -u)" -ne 0 ] && sudo="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
