@@ -25,4 +25,16 @@ struct CommandRegistration {
   }
 };
 
+/// The subcommand `name` of `root`, created with `description` if it does not exist yet; lets
+/// several files add children to one group (`om show` and `om query` live in different files).
+inline CLI::App& subcommandGroup(CLI::App& root, const std::string& name,
+                                 const std::string& description) {
+  for (auto* sub : root.get_subcommands({})) {
+    if (sub->get_name() == name) return *sub;
+  }
+  auto* group = root.add_subcommand(name, description);
+  group->require_subcommand(1);
+  return *group;
+}
+
 }  // namespace redplan::app
