@@ -17,6 +17,24 @@ namespace {
 using nlohmann::ordered_json;
 using Json = ordered_json;
 
+// Metric names as cp/mission's CLI spells them; kept local so reading a plan needs no mission code.
+const char* metricName(DistanceMetric m) {
+  switch (m) {
+    case DistanceMetric::Auto: return "auto";
+    case DistanceMetric::Euclidean: return "euclidean";
+    case DistanceMetric::GreatCircle: return "great-circle";
+    case DistanceMetric::LegacySwappedMercator: return "legacy-swapped-mercator";
+  }
+  return "auto";
+}
+std::optional<DistanceMetric> metricFromName(const std::string& s) {
+  if (s == "auto") return DistanceMetric::Auto;
+  if (s == "euclidean" || s == "cartesian") return DistanceMetric::Euclidean;
+  if (s == "great-circle") return DistanceMetric::GreatCircle;
+  if (s == "legacy-swapped-mercator" || s == "legacy") return DistanceMetric::LegacySwappedMercator;
+  return std::nullopt;
+}
+
 Json optionsToJson(const SemanticOptions& o) {
   Json j;
   j["min_activity_s"] = o.minActivitySeconds;
@@ -27,7 +45,7 @@ Json optionsToJson(const SemanticOptions& o) {
   j["beta"] = o.beta;
   j["epsilon"] = o.epsilon;
   j["e_max_kwh"] = o.eMaxKwh ? Json(*o.eMaxKwh) : Json(nullptr);
-  j["distance"] = std::string(toString(o.distance));
+  j["distance"] = metricName(o.distance);
   j["leg_policy"] = std::string(toString(o.legPolicy));
   return j;
 }
@@ -159,7 +177,7 @@ SemanticOptions optionsFromJson(Reader& r, const Json& j, const std::string& w) 
   o.beta = r.number(j, w, "beta", false, -100.0);
   o.epsilon = r.number(j, w, "epsilon", false, -10.0);
   o.eMaxKwh = r.optNumber(j, w, "e_max_kwh");
-  if (auto s = r.string(j, w, "distance", false, "great-circle"); auto v = parseDistanceMetric(s)) {
+  if (auto s = r.string(j, w, "distance", false, "auto"); auto v = metricFromName(s)) {
     o.distance = *v;
   } else {
     r.fail(w + "/distance", fmt::format("unknown distance metric '{}'", s));

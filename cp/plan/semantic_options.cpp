@@ -15,20 +15,12 @@ SemanticOptions SemanticOptions::upstreamCompatible() {
 }
 
 std::string_view toString(RhoVariant v) { return v == RhoVariant::Paper ? "paper" : "upstream"; }
-std::string_view toString(DistanceMetric m) {
-  return m == DistanceMetric::GreatCircle ? "great-circle" : "legacy-swapped-mercator";
-}
 std::string_view toString(LegPolicy p) {
   return p == LegPolicy::Free ? "free" : "one-per-timepoint-slot";
 }
 std::optional<RhoVariant> parseRhoVariant(std::string_view s) {
   if (s == "paper") return RhoVariant::Paper;
   if (s == "upstream") return RhoVariant::Upstream;
-  return std::nullopt;
-}
-std::optional<DistanceMetric> parseDistanceMetric(std::string_view s) {
-  if (s == "great-circle") return DistanceMetric::GreatCircle;
-  if (s == "legacy-swapped-mercator" || s == "legacy") return DistanceMetric::LegacySwappedMercator;
   return std::nullopt;
 }
 std::optional<LegPolicy> parseLegPolicy(std::string_view s) {

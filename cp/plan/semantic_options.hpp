@@ -10,18 +10,14 @@
 #include <string>
 #include <string_view>
 
+#include "cp/mission/mission_spec.hpp"  // DistanceMetric (shared with the mission)
+
 namespace redplan::cp {
 
 /// Which reconfiguration-time formula (semantics §1) is used.
 enum class RhoVariant {
   Paper,     ///< rho(GA,CS) = t_a*|CS| + t_b*|GA|, t_a = 600 s, t_b = 100 s
   Upstream,  ///< TemPl/MoreOrg heuristic: sum over target x other source agents of t_a + t_b*|A∩B|, t_b = 180 s
-};
-
-/// How distances between lat/lon locations are computed (cartesian locations are always Euclidean).
-enum class DistanceMetric {
-  GreatCircle,            ///< haversine on the body radius (default)
-  LegacySwappedMercator,  ///< upstream 2015-2021: spherical Mercator with lat/lon swapped
 };
 
 /// How many legs a plan may make between consecutive timepoints (semantics §3).
@@ -40,7 +36,7 @@ struct SemanticOptions {
   double beta = -100.0;                         ///< weight of SAT
   double epsilon = -10.0;                       ///< weight of SAF
   std::optional<double> eMaxKwh;                ///< user-given E_max [kWh]; empty: derived (scoring.hpp)
-  DistanceMetric distance = DistanceMetric::GreatCircle;  ///< lat/lon distance metric
+  DistanceMetric distance = DistanceMetric::Auto;  ///< distance metric (cp/mission/mission_spec.hpp); Auto: Euclidean / great-circle
   LegPolicy legPolicy = LegPolicy::Free;        ///< restriction a solver put on itself
   /// Reconfiguration constant t_a [s] of the chosen variant (600 s in both).
   [[nodiscard]] double rhoCoalitionSeconds() const { return 600.0; }
@@ -54,12 +50,10 @@ struct SemanticOptions {
 
 /// Stable names used on the command line and in plan files.
 std::string_view toString(RhoVariant v);
-std::string_view toString(DistanceMetric m);
 std::string_view toString(LegPolicy p);
-/// Parse the names above ("paper"|"upstream", "great-circle"|"legacy-swapped-mercator",
-/// "free"|"one-per-timepoint-slot"); nullopt on an unknown name.
+/// Parse the names above ("paper"|"upstream", "free"|"one-per-timepoint-slot"); nullopt on an
+/// unknown name. Distance metric names are cp/mission's (toString / parseDistanceMetric there).
 std::optional<RhoVariant> parseRhoVariant(std::string_view s);
-std::optional<DistanceMetric> parseDistanceMetric(std::string_view s);
 std::optional<LegPolicy> parseLegPolicy(std::string_view s);
 
 }  // namespace redplan::cp
