@@ -1,0 +1,19 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Distances between mission locations (semantics §2): Euclidean for cartesian coordinates,
+// great-circle (haversine) on a body sphere for latitude/longitude, and the legacy metric
+// upstream TemPl used 2015-2021 (spherical Mercator with latitude and longitude swapped), kept
+// only to reproduce the paper's energy numbers.
+#pragma once
+
+namespace redplan::cp {
+
+/// Euclidean distance of two cartesian points (metres).
+[[nodiscard]] double euclideanDistance(double x1, double y1, double z1, double x2, double y2, double z2);
+/// Great-circle distance (haversine) between two lat/long points in degrees on a sphere of `radius` m.
+[[nodiscard]] double greatCircleDistance(double lat1, double lon1, double lat2, double lon2, double radius);
+/// Legacy metric: both points projected with a spherical Mercator of `radius` that is given the
+/// latitude as longitude and vice versa; the planar distance of the projections.
+[[nodiscard]] double legacySwappedMercatorDistance(double lat1, double lon1, double lat2, double lon2,
+                                                   double radius);
+
+}  // namespace redplan::cp
