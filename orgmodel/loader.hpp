@@ -38,8 +38,18 @@ struct LoadResult {
   Diagnostics diagnostics;                         ///< errors and warnings
 };
 
+/// How a model is loaded (added by the OWL reader; defaults give the behaviour above).
+struct LoadOptions {
+  /// false: read only the named file and ignore its owl:imports (needed for self-contained
+  /// flattened dumps such as the 2018 paper model, whose imports would pull in newer files).
+  bool resolveImports = true;
+};
+
 /// Load a model from a file (.owl/.rdf/.xml: RDF/XML; .toml: TOML form) or from an IRI resolved
 /// through the catalog. Imports are resolved through the catalog.
 LoadResult loadOrganizationModel(const std::string& fileOrIri, const Catalog& catalog);
+/// Same with explicit options.
+LoadResult loadOrganizationModel(const std::string& fileOrIri, const Catalog& catalog,
+                                 const LoadOptions& options);
 
 }  // namespace redplan::orgmodel

@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Import closure for OWL files. Imports are resolved by IRI only (never by looking next to the
+// importing file, never the network), so which file answers an IRI is decided by the Catalog.
+#include "orgmodel/owl_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <deque>
+#include <set>
+
+#include "orgmodel/inference.hpp"
+
+namespace redplan::orgmodel {
+
+namespace {
+
+constexpr std::string_view kRdfType = "http://www.w3.org/1999/02/22-rdf-syntax-ns#type";
+constexpr std::string_view kOwlOntology = "http://www.w3.org/2002/07/owl#Ontology";
+constexpr std::string_view kOwlImports = "http://www.w3.org/2002/07/owl#imports";
+
+std::string withoutHash(std::string iri) {
+  if (!iri.empty() && iri.back() == '#') iri.pop_back();
+  return iri;
+}
+
+struct PendingImport {
+  std::string iri;
+  SourcePos where;
+};
+
+std::string describeSearch(const std::string& iri, const Catalog& catalog,
+                           const std::vector<std::string>& searched) {
+  std::vector<std::string> entries;
+  for (const auto& s : searched)
+    if (s.find(" (catalog entry)") != std::string::npos) entries.push_back(s);
+  std::string dirs;
+  for (const auto& d : catalog.searchPath) dirs += (dirs.empty() ? "" : ", ") + d.string();
+  return fmt::format(
+      "searched {} candidate path(s): catalog entries [{}]; file names {}{{.owl,.ttl,.nt,.trig,.json,.nquads}} in "
+      "directories [{}] (the network is never used)",
+      searched.size(), fmt::join(entries, ", "), Catalog::canonicalStem(iri), dirs);
+}
+
+}  // namespace
+
+bool isBuiltinVocabulary(const std::string& iri) {
+  for (std::string_view ns : {"http://www.w3.org/2002/07/owl", "http://www.w3.org/1999/02/22-rdf-syntax-ns",
+                              "http://www.w3.org/2000/01/rdf-schema"})
+    if (std::string_view(iri).substr(0, ns.size()) == ns) return true;
+  return false;
+}
+
+bool readOwlDocuments(const std::filesystem::path& file, const Catalog& catalog, bool resolveImports,
+                      OwlDocumentSet& out, Diagnostics& diags) {
+  std::set<std::string> declared;  // ontology IRIs (without '#') of every file read
+  std::set<std::string> requested;
+  std::set<std::filesystem::path> readFiles;
+  std::deque<std::pair<std::filesystem::path, std::string>> queue{{file, {}}};
+  bool ok = true;
+  bool top = true;
+  while (!queue.empty()) {
+    auto [path, viaIri] = queue.front();
+    queue.pop_front();
+    std::error_code ec;
+    auto canonical = std::filesystem::weakly_canonical(path, ec);
+    if (ec) canonical = path;
+    if (!readFiles.insert(canonical).second) continue;
+    const auto first = out.graph.triples().size();
+    Diagnostics local;
+    if (!parseRdfFile(path, out.graph, local)) {
+      diags.append(local);
+      return false;
+    }
+    diags.append(local);
+    out.files.push_back(path);
+    if (!viaIri.empty()) out.imports.push_back(viaIri);
+    const auto& triples = out.graph.triples();
+    std::vector<std::string> ontologies;
+    std::vector<PendingImport> imports;
+    for (auto i = first; i < triples.size(); ++i) {
+      const auto& t = triples[i];
+      if (t.predicate == kRdfType && t.object.value == kOwlOntology) ontologies.push_back(t.subject);
+      if (t.predicate == kOwlImports && !t.object.isLiteral())
+        imports.push_back({t.object.value, out.graph.position(t)});
+    }
+    for (const auto& o : ontologies) declared.insert(withoutHash(o));
+    if (top) {
+      // The model's IRI: the declared ontology no other declaration of this file imports.
+      std::set<std::string> importedHere;
+      for (const auto& imp : imports) importedHere.insert(withoutHash(imp.iri));
+      for (const auto& o : ontologies)
+        if (!importedHere.count(withoutHash(o))) {
+          out.iri = o;
+          break;
+        }
+      if (out.iri.empty() && !ontologies.empty()) out.iri = ontologies.front();
+      top = false;
+      if (!resolveImports) break;
+    }
+    for (const auto& imp : imports) {
+      const auto key = withoutHash(imp.iri);
+      if (isBuiltinVocabulary(imp.iri) || declared.count(key) || !requested.insert(key).second) continue;
+      std::vector<std::string> searched;
+      if (auto found = catalog.find(imp.iri, &searched)) {
+        queue.emplace_back(*found, imp.iri);
+      } else {
+        diags.error(imp.where, fmt::format("cannot resolve owl:imports <{}>: {}", imp.iri,
+                                           describeSearch(imp.iri, catalog, searched)));
+        ok = false;
+      }
+    }
+  }
+  // Imports satisfied later by a file that declares them (several ontologies in one dump).
+  return ok;
+}
+
+std::shared_ptr<const OrganizationModel> readOrganizationModelOwl(const std::filesystem::path& file,
+                                                                  const Catalog& catalog, bool resolveImports,
+                                                                  Diagnostics& diags) {
+  OwlDocumentSet docs;
+  if (!readOwlDocuments(file, catalog, resolveImports, docs, diags)) return nullptr;
+  ModelHeader header{docs.iri, file.string(), docs.imports};
+  return inferOrganizationModel(docs.graph, header, diags);
+}
+
+}  // namespace redplan::orgmodel
