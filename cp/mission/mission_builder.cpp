@@ -36,6 +36,7 @@ class MissionBuilder {
       diags_.error(m_->spec_.organizationModelPos, "no organisation model is available for the mission");
       return {nullptr, std::move(diags_)};
     }
+    m_->model_ = base_;
     normaliseLegacyNames();
     applyOverrides();
     buildPool();
@@ -211,11 +212,14 @@ class MissionBuilder {
         continue;
       }
       const auto count = m_->pool_[t.index()].count;
-      if (res.minCount > static_cast<std::int64_t>(count)) {
-        diags_.error(res.pos, fmt::format("requirement {} requires {} {} but the pool has {}", r.id, res.minCount,
-                                          shortName(res.model), count));
+      if (count == 0 && res.minCount > 0) {
+        diags_.error(res.pos, fmt::format("requirement {} requires {} {} but the pool count of {} is 0", r.id,
+                                          res.minCount, shortName(res.model), shortName(res.model)));
         continue;
       }
+      if (res.minCount > static_cast<std::int64_t>(count))  // legal, but no plan can satisfy it
+        diags_.warning(res.pos, fmt::format("requirement {} requires {} {} but the pool has only {}; it cannot be "
+                                            "satisfied", r.id, res.minCount, shortName(res.model), count));
       mins[t.index()] = std::max<std::uint32_t>(mins[t.index()], static_cast<std::uint32_t>(res.minCount));
       if (res.maxCount)
         maxs[t.index()] = std::min<std::uint32_t>(maxs[t.index()], static_cast<std::uint32_t>(*res.maxCount));
@@ -487,10 +491,20 @@ void MissionBuilder::placeAgents() {
   for (const auto& e : m_->pool_) {
     std::uint32_t next = 0;
     std::vector<LocationId> startOf(e.count);
-    for (const auto& req : m_->requirements_) {
-      if (!req.start) continue;
+    // Start requirements that name more agents of this type come first (a depot naming the whole
+    // fleet before a customer whose interval merely is not ordered after it); ties in file order.
+    std::vector<const Requirement*> starts;
+    for (const auto& req : m_->requirements_)
+      if (req.start && req.minCount[e.id.index()] > 0) starts.push_back(&req);
+    std::stable_sort(starts.begin(), starts.end(), [&](const Requirement* a, const Requirement* b) {
+      return a->minCount[e.id.index()] > b->minCount[e.id.index()];
+    });
+    bool warned = false;
+    for (const Requirement* rp : starts) {
+      const Requirement& req = *rp;
       const auto want = req.minCount[e.id.index()];
-      if (next + want > e.count) {
+      if (next + want > e.count && !warned && next < e.count) {
+        warned = true;
         diags_.warning(req.pos, fmt::format("start requirements name more {} agents than the pool has ({})", e.name,
                                             e.count));
       }
