@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Options of the Gecode mission model (cp/model): the knobs that shape the search space but not
+// what a valid plan is. What changes validity or scoring (weights, allow-partial, templ-compat,
+// E_max, min-activity) lives in cp/plan/semantic_options.hpp and is carried here as one member,
+// so solver and verifier read the same value.
+#pragma once
+
+#include "cp/plan/semantic_options.hpp"
+
+namespace redplan::cp {
+
+/// Which route/time formulation the model posts (docs/model.md, "Formulations").
+enum class RouteFormulation {
+  Layered,  ///< one position variable per agent and timepoint layer (default, measured better)
+  Visits,   ///< pairwise visit ordering with integer times (prototype, mobile-only, for comparison)
+};
+
+/// Model options. A plain aggregate: the options table of search/ points into it.
+struct ModelOptions {
+  SemanticOptions semantics;     ///< validity and scoring (weights, allow-partial, templ-compat, E_max, ...)
+  int psiMobile = 0;             ///< ψ_m: per requirement, at most this many mobile agents beyond the chosen minimal composition
+  int psiImmobile = 0;           ///< ψ_¬m: same for immobile agents
+  RouteFormulation formulation = RouteFormulation::Layered;  ///< see docs/model.md
+  bool symmetryBreaking = true;  ///< lex-order interchangeable agents (same type, same start)
+  int horizonMaxSeconds = 0;     ///< upper bound on every timepoint [s]; 0: derived (docs/model.md)
+  int safetyResolution = 100000; ///< SAF is an integer in [0, safetyResolution]
+  int costResolution = 1000000;  ///< cost units per unit of the real-valued cost (docs/model.md)
+  bool layerOrderFromTimes = false;  ///< reserved: search the timepoint order (not implemented: order fixed)
+};
+
+}  // namespace redplan::cp

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// LegTiming: the time between two consecutive layers must hold every leg made in that gap:
+//   tau_{k+1} - tau_k >= rho(G) + max over mobile members of G of travel(l, l')
+// for every group G of agents going l -> l' in gap k (semantics §3.4: a leg takes at least
+// distance / v of its slowest carrier and departs after the reconfiguration at l has finished).
+// rho follows the verifier's reading: the members are partitioned by the leg they arrived on
+// (agents that never moved form singleton coalitions); with more than one coalition
+// rho = t_a * #coalitions + t_b * |G| (paper), or the upstream sum. Departing at tau_k + rho is
+// always late enough, since every member has arrived by tau_k.
+// Before all positions are known the bound uses the members that are certain (rho and travel
+// both grow with the group); the propagator also removes destinations a mobile agent cannot reach
+// within the largest possible gap.
+#pragma once
+
+#include <gecode/int.hh>
+
+#include <memory>
+#include <vector>
+
+namespace redplan::propagators {
+
+/// Constant data of one gap.
+struct LegTimingData {
+  int locations = 0;                           ///< positions range over 0..locations-1
+  int layer = 0;                               ///< k: the gap between layer k and k+1
+  std::vector<int> type;                       ///< per agent: index into travel
+  std::vector<bool> mobile;                    ///< per agent
+  std::vector<std::vector<int>> travel;        ///< per type: locations x locations seconds (row-major)
+  double coalitionSeconds = 600.0;             ///< t_a
+  double agentSeconds = 100.0;                 ///< t_b
+  bool upstreamFormula = false;                ///< MoreOrg's sum instead of the paper's formula
+};
+
+/// rho of a group whose members are given by coalition key (equal keys = arrived together).
+[[nodiscard]] int reconfigurationSeconds(const std::vector<long long>& keysOfMembers, const LegTimingData& data);
+
+/// Checker: minimal gap needed by the legs of gap `layer` for a full position matrix
+/// pos[agent][layer 0..layer+1].
+[[nodiscard]] long long requiredGap(const LegTimingData& data, const std::vector<std::vector<int>>& pos);
+
+/// The propagator (views: positions agent-major with layer+2 entries per agent, tau_k, tau_{k+1}).
+class LegTiming : public Gecode::Propagator {
+ public:
+  static Gecode::ExecStatus post(Gecode::Home home, Gecode::ViewArray<Gecode::Int::IntView>& pos,
+                                 Gecode::Int::IntView t0, Gecode::Int::IntView t1,
+                                 std::shared_ptr<const LegTimingData> data);
+  LegTiming(Gecode::Space& home, LegTiming& other);
+  Gecode::Propagator* copy(Gecode::Space& home) override;
+  Gecode::PropCost cost(const Gecode::Space& home, const Gecode::ModEventDelta& med) const override;
+  void reschedule(Gecode::Space& home) override;
+  Gecode::ExecStatus propagate(Gecode::Space& home, const Gecode::ModEventDelta& med) override;
+  std::size_t dispose(Gecode::Space& home) override;
+
+ private:
+  LegTiming(Gecode::Home home, Gecode::ViewArray<Gecode::Int::IntView>& pos, Gecode::Int::IntView t0,
+            Gecode::Int::IntView t1, std::shared_ptr<const LegTimingData> data);
+  Gecode::ViewArray<Gecode::Int::IntView> pos_;
+  Gecode::Int::IntView t0_, t1_;
+  std::shared_ptr<const LegTimingData> data_;
+};
+
+/// Post the leg timing of gap data.layer; pos holds, per agent, layers 0..layer+1 (agent-major).
+void legTiming(Gecode::Home home, const Gecode::IntVarArgs& pos, Gecode::IntVar t0, Gecode::IntVar t1,
+               LegTimingData data);
+
+}  // namespace redplan::propagators

@@ -1,0 +1,136 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Reliability bound propagator and the closed-form R it bounds (semantics §1).
+#include "propagators/reliability_bound.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "propagators/argument_error.hpp"
+
+namespace redplan::propagators {
+
+using namespace Gecode;
+using Int::IntView;
+
+double ReliabilityFactor::survival(double ts, double te) const {
+  switch (failureKind) {
+    case 1:  // S(t) = exp(-lambda t)
+      return std::exp(-lambda * std::max(0.0, te - ts));
+    case 2: {  // S(t) = exp(-(t/eta)^beta)
+      if (eta <= 0) return 0.0;
+      const double h = std::pow(std::max(0.0, te) / eta, beta) - std::pow(std::max(0.0, ts) / eta, beta);
+      return std::exp(-std::max(0.0, h));
+    }
+    default:
+      return 1.0 - p;
+  }
+}
+
+double rsub(int required, int available, double p) {
+  if (required <= 0) return 1.0;
+  if (available < required) return 0.0;
+  const double q = 1.0 - std::pow(p, required);
+  return 1.0 - std::pow(q, static_cast<double>(available) / required);
+}
+
+double reliabilityOf(const std::vector<ReliabilityFactor>& factors, const std::vector<int>& n, double ts,
+                     double te) {
+  double r = 1.0;
+  for (const auto& f : factors) {
+    long long avail = 0;
+    for (std::size_t m = 0; m < n.size() && m < f.perType.size(); ++m)
+      avail += static_cast<long long>(f.perType[m]) * n[m];
+    r *= rsub(f.required, static_cast<int>(avail), f.survival(ts, te));
+  }
+  return r;
+}
+
+int scaledReliability(const std::vector<ReliabilityFactor>& factors, const std::vector<int>& n, double ts,
+                      double te, int resolution) {
+  // The tiny epsilon keeps values such as 0.95*0.95 that are exact in decimal from flooring one below.
+  const double v = std::floor(reliabilityOf(factors, n, ts, te) * resolution + 1e-9);
+  return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(resolution)));
+}
+
+ReliabilityBound::ReliabilityBound(Home home, ViewArray<IntView>& n, IntView ts, IntView te, IntView r,
+                                   std::shared_ptr<const std::vector<ReliabilityFactor>> factors,
+                                   int resolution)
+    : Propagator(home), n_(n), ts_(ts), te_(te), r_(r), factors_(std::move(factors)), resolution_(resolution) {
+  n_.subscribe(home, *this, Int::PC_INT_BND);
+  ts_.subscribe(home, *this, Int::PC_INT_BND);
+  te_.subscribe(home, *this, Int::PC_INT_BND);
+  r_.subscribe(home, *this, Int::PC_INT_BND);
+  home.notice(*this, AP_DISPOSE);
+}
+
+ReliabilityBound::ReliabilityBound(Space& home, ReliabilityBound& other)
+    : Propagator(home, other), factors_(other.factors_), resolution_(other.resolution_) {
+  n_.update(home, other.n_);
+  ts_.update(home, other.ts_);
+  te_.update(home, other.te_);
+  r_.update(home, other.r_);
+}
+
+Propagator* ReliabilityBound::copy(Space& home) { return new (home) ReliabilityBound(home, *this); }
+
+PropCost ReliabilityBound::cost(const Space&, const ModEventDelta&) const {
+  return PropCost::linear(PropCost::LO, n_.size() + 3);
+}
+
+void ReliabilityBound::reschedule(Space& home) {
+  n_.reschedule(home, *this, Int::PC_INT_BND);
+  ts_.reschedule(home, *this, Int::PC_INT_BND);
+  te_.reschedule(home, *this, Int::PC_INT_BND);
+  r_.reschedule(home, *this, Int::PC_INT_BND);
+}
+
+std::size_t ReliabilityBound::dispose(Space& home) {
+  home.ignore(*this, AP_DISPOSE);
+  n_.cancel(home, *this, Int::PC_INT_BND);
+  ts_.cancel(home, *this, Int::PC_INT_BND);
+  te_.cancel(home, *this, Int::PC_INT_BND);
+  r_.cancel(home, *this, Int::PC_INT_BND);
+  factors_.~shared_ptr();
+  (void)Propagator::dispose(home);
+  return sizeof(*this);
+}
+
+ExecStatus ReliabilityBound::propagate(Space& home, const ModEventDelta&) {
+  std::vector<int> lo(static_cast<std::size_t>(n_.size())), hi(lo.size());
+  for (int m = 0; m < n_.size(); ++m) {
+    lo[static_cast<std::size_t>(m)] = n_[m].min();
+    hi[static_cast<std::size_t>(m)] = n_[m].max();
+  }
+  const double teEarly = te_.min();
+  const double tsLate = std::min(ts_.max(), te_.min());
+  const int upper = scaledReliability(*factors_, hi, tsLate, teEarly, resolution_);
+  const int lower = scaledReliability(*factors_, lo, ts_.min(), te_.max(), resolution_);
+  GECODE_ME_CHECK(r_.lq(home, upper));
+  GECODE_ME_CHECK(r_.gq(home, lower));
+  if (n_.assigned() && ts_.assigned() && te_.assigned()) return home.ES_SUBSUMED(*this);
+  return ES_FIX;
+}
+
+ExecStatus ReliabilityBound::post(Home home, ViewArray<IntView>& n, IntView ts, IntView te, IntView r,
+                                  std::shared_ptr<const std::vector<ReliabilityFactor>> factors, int resolution) {
+  (void) new (home) ReliabilityBound(home, n, ts, te, r, std::move(factors), resolution);
+  return ES_OK;
+}
+
+void reliabilityBound(Home home, const IntVarArgs& n, IntVar ts, IntVar te, IntVar r,
+                      std::vector<ReliabilityFactor> factors, int resolution) {
+  if (resolution <= 0) throw ArgumentError("reliabilityBound", "resolution must be positive");
+  for (const auto& f : factors) {
+    if (static_cast<int>(f.perType.size()) != n.size())
+      throw ArgumentError("reliabilityBound", "factor size differs from the number of counts");
+    for (int c : f.perType)
+      if (c < 0) throw ArgumentError("reliabilityBound", "negative availability coefficient");
+  }
+  GECODE_POST;
+  ViewArray<IntView> views(home, n);
+  GECODE_ES_FAIL(ReliabilityBound::post(home, views, IntView(ts), IntView(te), IntView(r),
+                                        std::make_shared<const std::vector<ReliabilityFactor>>(std::move(factors)),
+                                        resolution));
+}
+
+}  // namespace redplan::propagators
