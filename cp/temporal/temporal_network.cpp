@@ -100,8 +100,13 @@ TemporalNetworkResult TemporalNetwork::build(const Mission& mission, const Tempo
     std::string list;
     for (const auto& e : sol.negativeCycle) list += (list.empty() ? "" : ", ") + describe(e);
     SourcePos where;
-    for (const auto& e : sol.negativeCycle)
-      if (e.pos.line > 0) { where = e.pos; break; }
+    // point at the earliest explicit constraint of the cycle (deterministic; requirement
+    // intervals only count if the cycle has nothing else)
+    for (int pass = 0; pass < 2 && where.line == 0; ++pass)
+      for (const auto& e : sol.negativeCycle) {
+        const bool implied = e.label.find("(interval)") != std::string::npos;
+        if (e.pos.line > 0 && (pass == 1 || !implied) && (where.line == 0 || e.pos.line < where.line)) where = e.pos;
+      }
     if (where.file.empty()) where = {mission.sourceFile(), 0, 0};
     out.diagnostics.error(where, quantitative
                                      ? fmt::format("the duration constraints cannot all hold: {} form a cycle", list)
