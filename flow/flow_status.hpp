@@ -15,8 +15,9 @@ enum class FlowStatus {
   NumericalFailure, ///< the backend gave up (numerical trouble, limit, internal error)
 };
 
+/// (Not named toString: doctest finds that by ADL and expects its own String.)
 /// "optimal", "infeasible", "unbounded" or "numerical-failure".
-[[nodiscard]] constexpr std::string_view toString(FlowStatus s) {
+[[nodiscard]] constexpr std::string_view statusName(FlowStatus s) {
   switch (s) {
     case FlowStatus::Optimal: return "optimal";
     case FlowStatus::Infeasible: return "infeasible";

@@ -28,6 +28,9 @@ extern "C" void onGlpkError(void* /*info*/) {
   if (tJump != nullptr) std::longjmp(*tJump, 1);
 }
 
+// Swallows everything GLPK would print, including the message of a fatal error.
+extern "C" int silence(void* /*info*/, const char* /*text*/) { return 1; }
+
 // Runs a block of GLPK C calls with the error hook armed. The block must not own C++ objects
 // with destructors (longjmp skips them). Returns false if GLPK hit a fatal error.
 template <class F>
@@ -43,6 +46,7 @@ bool guarded(F&& f) {
     return false;
   }
   glp_error_hook(onGlpkError, nullptr);
+  glp_term_hook(silence, nullptr);
   glp_term_out(GLP_OFF);
   f();
   glp_error_hook(nullptr, nullptr);
@@ -65,6 +69,9 @@ int boundType(double lo, double up) {
 // Index 1 is a dummy free row / fixed column so GLPK never sees an empty problem; user index
 // i maps to GLPK index i + 2.
 constexpr int kOffset = 2;
+
+// Time cap of the integral-point search behind an unbounded relaxation (see solveUnguarded).
+constexpr double kUnboundedSearchSeconds = 10.0;
 
 class GlpkLpSolver final : public LpSolver {
  public:
@@ -286,12 +293,16 @@ class GlpkLpSolver final : public LpSolver {
       return lp;
     if (lp == FlowStatus::Optimal) return runIntopt(limits);
     // Unbounded relaxation: for rational data the integer problem is then unbounded if it has
-    // any integral point at all (Meyer 1974), so look for one with a zero objective.
+    // any integral point at all (Meyer 1974), so look for one with a zero objective. Branch
+    // and bound may never close an unbounded region without integral points, so this search
+    // always runs under a time limit (kUnboundedSearchSeconds unless the caller set one).
+    LpLimits capped = limits;
+    if (capped.timeLimitSeconds <= 0.0) capped.timeLimitSeconds = kUnboundedSearchSeconds;
     const int n = glp_get_num_cols(prob_);
     std::vector<double> costs(static_cast<std::size_t>(n) + 1);  // destroyed only on return
     for (int j = 1; j <= n; ++j) { costs[j] = glp_get_obj_coef(prob_, j); glp_set_obj_coef(prob_, j, 0.0); }
-    FlowStatus st = runSimplex(limits);
-    if (st == FlowStatus::Optimal) st = runIntopt(limits);
+    FlowStatus st = runSimplex(capped);
+    if (st == FlowStatus::Optimal) st = runIntopt(capped);
     for (int j = 1; j <= n; ++j) glp_set_obj_coef(prob_, j, costs[j]);
     if (st == FlowStatus::Optimal) return FlowStatus::Unbounded;
     return st;
