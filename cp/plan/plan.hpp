@@ -56,6 +56,7 @@ struct RequirementAssignment {
   std::vector<std::string> agents;  ///< assigned atomic agents (names)
   double reliability = 0.0;         ///< R(A_s, F_s) as the producer computed it
   bool satisfied = true;            ///< false only with allow-partial
+  bool reliabilityReported = true;  ///< false: the file gives no reliability (hand-written plans)
 };
 
 /// An agent's stay at one location: from arrival to departure.
@@ -99,6 +100,7 @@ struct Plan {
   SemanticOptions options;                    ///< semantics the plan was produced under
   PlanStatus status = PlanStatus::Feasible;   ///< run outcome
   PlanCost cost;                              ///< objectives as reported by the producer
+  bool costReported = true;                   ///< false: the file has no "cost" (hand-written plans)
   std::vector<TimepointTime> times;           ///< every mission timepoint
   std::vector<RequirementAssignment> requirements;  ///< every (merged) requirement
   std::vector<AgentRoute> agents;             ///< every agent taking part (others may be omitted)

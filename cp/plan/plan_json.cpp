@@ -200,7 +200,7 @@ std::string planToJson(const Plan& plan) {
   j["mission"] = plan.missionFile;
   j["options"] = optionsToJson(plan.options);
   j["status"] = std::string(toString(plan.status));
-  j["cost"] = Json{{"cost", plan.cost.cost},           {"sat", plan.cost.sat},
+  if (plan.costReported) j["cost"] = Json{{"cost", plan.cost.cost},           {"sat", plan.cost.sat},
                    {"saf", plan.cost.saf},             {"energy_kwh", plan.cost.energyKwh},
                    {"e_max_kwh", plan.cost.eMaxKwh},   {"bound", optionalNumber(plan.cost.bound)},
                    {"gap", optionalNumber(plan.cost.gap)}};
@@ -214,7 +214,7 @@ std::string planToJson(const Plan& plan) {
                         {"from", r.from},
                         {"to", r.to},
                         {"agents", r.agents},
-                        {"reliability", r.reliability},
+                        {"reliability", r.reliabilityReported ? Json(r.reliability) : Json(nullptr)},
                         {"satisfied", r.satisfied}});
   }
   j["requirements"] = reqs;
@@ -285,7 +285,9 @@ std::optional<Plan> planFromJson(const std::string& text, const std::string& sou
       r.fail("/status", fmt::format("unknown status '{}' (optimal|feasible|infeasible|unknown)", s));
     }
   }
+  plan.costReported = false;
   if (const Json* c = r.member(j, "", "cost", false)) {
+    plan.costReported = true;
     plan.cost.cost = r.number(*c, "/cost", "cost", true);
     plan.cost.sat = r.number(*c, "/cost", "sat", true);
     plan.cost.saf = r.number(*c, "/cost", "saf", true);
@@ -310,7 +312,9 @@ std::optional<Plan> planFromJson(const std::string& text, const std::string& sou
       ra.from = r.string(e, w, "from", false);
       ra.to = r.string(e, w, "to", false);
       ra.agents = r.strings(e, w, "agents");
-      ra.reliability = r.number(e, w, "reliability", false, 0.0);
+      const auto rel = r.optNumber(e, w, "reliability");
+      ra.reliabilityReported = rel.has_value();
+      ra.reliability = rel.value_or(0.0);
       ra.satisfied = r.boolean(e, w, "satisfied", true);
       plan.requirements.push_back(std::move(ra));
     }

@@ -135,14 +135,16 @@ void checkScore(const VerifyContext& ctx, const ScoreBreakdown& s) {
       ctx.add(ViolationKind::ScoreMismatch, fmt::format("{}: plan file says {:.9g}, recomputed {:.9g}", what, file, mine));
     }
   };
-  compare("SAT", c.sat, s.sat);
-  compare("SAF", c.saf, s.saf);
-  compare("E [kWh]", c.energyKwh, s.energyKwh);
-  compare("E_max [kWh]", c.eMaxKwh, s.eMaxKwh);
-  compare("cost", c.cost, s.cost);
+  if (ctx.plan.costReported) {
+    compare("SAT", c.sat, s.sat);
+    compare("SAF", c.saf, s.saf);
+    compare("E [kWh]", c.energyKwh, s.energyKwh);
+    compare("E_max [kWh]", c.eMaxKwh, s.eMaxKwh);
+    compare("cost", c.cost, s.cost);
+  }
   for (const auto& rs : s.requirements) {
     const auto* ra = ctx.index.assignment(rs.requirement);
-    if (ra == nullptr || !rs.satisfied) continue;
+    if (ra == nullptr || !rs.satisfied || !ra->reliabilityReported) continue;
     if (differs(ra->reliability, rs.reliability)) {
       ctx.add(ViolationKind::ScoreMismatch,
               fmt::format("{}: reliability in the plan file {:.9g}, recomputed {:.9g}",

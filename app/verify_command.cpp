@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `redplan verify MISSION PLAN.json`: re-checks a plan with the independent verifier (cp/plan)
+// and prints one line per violation. Exit 0 valid, 1 violations, 2 bad input.
+#include "app/verify_command.hpp"
+
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+#include "app/command_registry.hpp"
+#include "cp/plan/plan_json.hpp"
+#include "cp/plan/verifier.hpp"
+
+namespace redplan::app {
+
+void addMissionSourceOptions(CLI::App& cmd, cp::MissionSource& source) {
+  cmd.add_option("MISSION", source.missionFile, "mission XML file")->required();
+  cmd.add_option("--om", source.om, "organisation model file or IRI (overrides the mission's)");
+  cmd.add_option("--om-path", source.omPath, "directory searched first for ontology files (repeatable)");
+}
+
+void addSemanticOverrideOptions(CLI::App& cmd, cp::SemanticOverrides& o) {
+  cmd.add_flag("--upstream-compatible", o.upstreamCompatible,
+               "upstream TemPl readings: legacy distance, 1800 s min-activity, upstream rho, templ-compat, "
+               "one leg per timepoint slot");
+  cmd.add_option("--min-activity", o.minActivitySeconds, "minimum duration of every requirement [s]");
+  cmd.add_option("--rho", o.rho, "reconfiguration formula: paper|upstream");
+  cmd.add_option("--templ-compat", o.templCompat, "upstream readings of min/max-card and min/max-distinct (true|false)");
+  cmd.add_option("--allow-partial", o.allowPartial, "requirements may be left unsatisfied (true|false)");
+  cmd.add_option("--alpha", o.alpha, "weight of E/E_max (default 1)");
+  cmd.add_option("--beta", o.beta, "weight of SAT (default -100)");
+  cmd.add_option("--epsilon", o.epsilon, "weight of SAF (default -10)");
+  cmd.add_option("--e-max", o.eMaxKwh, "E_max [kWh] (default: derived from the mission, docs/plan-format.md)");
+  cmd.add_option("--distance", o.distance, "distance metric: auto|euclidean|great-circle|legacy-swapped-mercator");
+  cmd.add_option("--leg-policy", o.legPolicy, "free|one-per-timepoint-slot");
+}
+
+namespace {
+
+struct VerifyArgs {
+  cp::MissionSource source;
+  std::string planFile;
+  cp::SemanticOverrides overrides;
+  bool quiet = false;
+};
+
+ExitCode runVerify(const VerifyArgs& args) {
+  Diagnostics diags;
+  const auto plan = cp::readPlanFile(args.planFile, diags);
+  if (!plan) {
+    std::cerr << diags.format();
+    return ExitCode::BadInput;
+  }
+  std::string error;
+  const auto options = args.overrides.apply(plan->options, error);
+  if (!options) {
+    std::cerr << "redplan verify: error: " << error << "\n";
+    return ExitCode::BadInput;
+  }
+  const auto mission = cp::loadMissionFor(args.source, *options);
+  for (const auto& d : mission.diagnostics.items()) {
+    if (d.severity != Severity::Note) std::cerr << d.format() << "\n";
+  }
+  if (!mission.mission) return ExitCode::BadInput;
+  const auto report = cp::verifyPlan(*mission.mission, *plan, *options);
+  for (const auto& v : report.violations) std::cout << v.message << "\n";
+  if (!args.quiet) {
+    const auto& s = report.score;
+    std::cout << fmt::format("{}: {} ({} violation{}); SAT {:.6g}, SAF {:.6g}, E {:.6g} kWh, E_max {:.6g} kWh ({}), "
+                             "cost {:.6g}\n",
+                             args.planFile, report.valid() ? "valid" : "INVALID", report.violations.size(),
+                             report.violations.size() == 1 ? "" : "s", s.sat, s.saf, s.energyKwh, s.eMaxKwh,
+                             s.eMaxDerived ? "derived" : "given", s.cost);
+  }
+  return report.valid() ? ExitCode::Ok : ExitCode::NegativeResult;
+}
+
+const CommandRegistration kRegistration{40, [](CLI::App& root, ExitCode& exitCode) {
+  auto args = std::make_shared<VerifyArgs>();
+  auto* cmd = root.add_subcommand("verify", "check a plan against its mission (semantics §3, §4); exit 1 on violations");
+  addMissionSourceOptions(*cmd, args->source);
+  cmd->add_option("PLAN", args->planFile, "plan JSON file")->required();
+  addSemanticOverrideOptions(*cmd, args->overrides);
+  cmd->add_flag("-q,--quiet", args->quiet, "print only the violations");
+  cmd->callback([args, &exitCode] { exitCode = runVerify(*args); });
+}};
+
+}  // namespace
+}  // namespace redplan::app

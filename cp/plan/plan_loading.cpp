@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Mission loading for plan tools and semantic-option overrides (plan_loading.hpp).
+#include "cp/plan/plan_loading.hpp"
+
+#include "cp/mission/mission_reader.hpp"
+
+namespace redplan::cp {
+
+MissionResult loadMissionFor(const MissionSource& source, const SemanticOptions& options) {
+  LoadOptions lo;
+  lo.om = source.om;
+  lo.catalog = orgmodel::Catalog::fromEnvironment();
+  std::vector<std::filesystem::path> dirs(source.omPath.begin(), source.omPath.end());
+  lo.catalog.searchPath.insert(lo.catalog.searchPath.begin(), dirs.begin(), dirs.end());
+  lo.mission.metric = options.distance;
+  return loadMission(source.missionFile, lo);
+}
+
+std::optional<SemanticOptions> SemanticOverrides::apply(SemanticOptions o, std::string& error) const {
+  if (upstreamCompatible) {
+    const auto u = SemanticOptions::upstreamCompatible();
+    o.minActivitySeconds = u.minActivitySeconds;
+    o.rho = u.rho;
+    o.templCompat = u.templCompat;
+    o.distance = u.distance;
+    o.legPolicy = u.legPolicy;
+  }
+  if (minActivitySeconds) o.minActivitySeconds = *minActivitySeconds;
+  if (rho) {
+    auto v = parseRhoVariant(*rho);
+    if (!v) {
+      error = "--rho: expected paper or upstream, got '" + *rho + "'";
+      return std::nullopt;
+    }
+    o.rho = *v;
+  }
+  if (templCompat) o.templCompat = *templCompat;
+  if (allowPartial) o.allowPartial = *allowPartial;
+  if (alpha) o.alpha = *alpha;
+  if (beta) o.beta = *beta;
+  if (epsilon) o.epsilon = *epsilon;
+  if (eMaxKwh) o.eMaxKwh = *eMaxKwh;
+  if (distance) {
+    auto v = parseDistanceMetric(*distance);
+    if (!v) {
+      error = "--distance: unknown metric '" + *distance + "'";
+      return std::nullopt;
+    }
+    o.distance = *v;
+  }
+  if (legPolicy) {
+    auto v = parseLegPolicy(*legPolicy);
+    if (!v) {
+      error = "--leg-policy: expected free or one-per-timepoint-slot, got '" + *legPolicy + "'";
+      return std::nullopt;
+    }
+    o.legPolicy = *v;
+  }
+  return o;
+}
+
+}  // namespace redplan::cp
