@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `redplan check` end to end (the executable is a dependency of every test binary): the paper
+// mission's summary, --json, and bad input -> exit 2, diagnostics on stderr, nothing on stdout.
+#include <doctest/doctest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "test_paths.hpp"
+
+namespace {
+struct Run {
+  int code = -1;
+  std::string out, err;
+};
+
+Run run(const std::string& args) {
+  const auto errFile = std::filesystem::temp_directory_path() / ("redplan-check-test-" + std::to_string(::getpid()));
+  const std::string cmd = "'" + redplan::test::kRedplanExe.string() + "' " + args + " 2> '" + errFile.string() + "'";
+  Run r;
+  if (FILE* p = ::popen(cmd.c_str(), "r")) {
+    char buf[4096];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
+    const int status = ::pclose(p);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  std::ifstream in(errFile);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  r.err = ss.str();
+  std::filesystem::remove(errFile);
+  return r;
+}
+
+std::string mission(const std::string& rel) { return "'" + (redplan::test::kMissionsDir / rel).string() + "'"; }
+}  // namespace
+
+TEST_SUITE("cp/temporal") {
+  TEST_CASE("redplan check: the paper mission summary names its counts and exits 0") {
+    REQUIRE(std::filesystem::exists(redplan::test::kRedplanExe));
+    const auto r = run("check " + mission("paper/lunar-transterra.xml"));
+    INFO(r.err);
+    CHECK(r.code == 0);
+    CHECK(r.out.find("agents: 29 (8 mobile, 21 immobile") != std::string::npos);
+    CHECK(r.out.find("locations: 10 declared, 6 used (lander, b1, b2, b4, b6, b7)") != std::string::npos);
+    CHECK(r.out.find("timepoints: 15") != std::string::npos);
+    CHECK(r.out.find("requirements: 10") != std::string::npos);
+    CHECK(r.out.find("temporal network: consistent") != std::string::npos);
+    CHECK(r.err.find("warning: location 'base1' is used by no requirement") != std::string::npos);
+  }
+
+  TEST_CASE("redplan check: --json and --distance-metric legacy-swapped-mercator") {
+    const auto r = run("check --json --distance-metric legacy-swapped-mercator " + mission("paper/lunar-transterra.xml"));
+    REQUIRE(r.code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["agents"]["total"] == 29);
+    CHECK(j["distance_metric"] == "legacy-swapped-mercator");
+    const auto& names = j["distances"]["locations"];
+    REQUIRE(names[0] == "lander");
+    REQUIRE(names[1] == "b1");
+    CHECK(std::abs(j["distances"]["metres"][0][1].get<double>() - 48226) < 1.0);
+  }
+
+  TEST_CASE("redplan check: bad input exits 2 with positioned diagnostics and no output") {
+    const auto r = run("check " + mission("invalid/unknown_location.xml"));
+    CHECK(r.code == 2);
+    CHECK(r.out.empty());
+    CHECK(r.err.find("unknown_location.xml:") != std::string::npos);
+    CHECK(r.err.find(": error: requirement 1 refers to unknown location 'crater'") != std::string::npos);
+    const auto m = run("check --distance-metric nonsense " + mission("tiny/one-rover-one-payload.xml"));
+    CHECK(m.code == 2);
+    CHECK(m.out.empty());
+  }
+}
