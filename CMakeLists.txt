@@ -39,7 +39,7 @@ redplan_library(redplan_propagators propagators  DEPS redplan_flow redplan_tempo
 redplan_library(redplan_model       cp/model     DEPS redplan_propagators redplan_plan gecode::gecode
   PRIVATE_DEPS fmt::fmt)
 redplan_library(redplan_search      search       DEPS redplan_model gecode::gecode
-  PRIVATE_DEPS fmt::fmt nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus pugixml::pugixml)
 
 add_subdirectory(app)
 add_subdirectory(benchmarks)

@@ -1,0 +1,367 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The option table (one row per option) and the generic operations on it: set from text, range
+// checks, printing as TOML. Config-file readers are in config_files.cpp.
+#include "search/planner_options.hpp"
+
+#include "cp/mission/mission.hpp"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+
+namespace redplan::search {
+namespace {
+
+constexpr double kIntMax = 1e15;  // large but exactly representable in a double
+
+std::string formatReal(double v) {
+  std::string s = fmt::format("{}", v);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // TOML float, not integer
+  return s;
+}
+
+std::optional<double> parseReal(std::string_view text) {
+  double v = 0;
+  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
+std::optional<std::int64_t> parseInt(std::string_view text) {
+  std::int64_t v = 0;
+  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || ptr != text.data() + text.size()) return std::nullopt;
+  return v;
+}
+
+std::optional<bool> parseBool(std::string_view text) {
+  if (text == "true" || text == "1" || text == "yes" || text == "on") return true;
+  if (text == "false" || text == "0" || text == "no" || text == "off") return false;
+  return std::nullopt;
+}
+
+struct RowHead {
+  std::string name, alias, help, templKey;
+};
+
+template <class Ref>
+OptionSpec boolOpt(RowHead h, Ref ref) {
+  OptionSpec s{h.name, h.alias, OptionKind::Bool, 0, 1, {}, h.help, h.templKey, {}, {}, {}};
+  s.get = [ref](const PlannerOptions& o) {
+    return std::string(ref(const_cast<PlannerOptions&>(o)) ? "true" : "false");
+  };
+  s.set = [ref](PlannerOptions& o, std::string_view t) -> std::string {
+    auto v = parseBool(t);
+    if (!v) return fmt::format("expected true or false, got '{}'", t);
+    ref(o) = *v;
+    return {};
+  };
+  s.numeric = [](const PlannerOptions&) -> std::optional<double> { return std::nullopt; };
+  return s;
+}
+
+template <class Ref>
+OptionSpec intOpt(RowHead h, Ref ref, double min, double max) {
+  OptionSpec s{h.name, h.alias, OptionKind::Int, min, max, {}, h.help, h.templKey, {}, {}, {}};
+  s.get = [ref](const PlannerOptions& o) {
+    return fmt::format("{}", ref(const_cast<PlannerOptions&>(o)));
+  };
+  s.set = [ref](PlannerOptions& o, std::string_view t) -> std::string {
+    auto v = parseInt(t);
+    if (!v) {
+      // Accept an integral real ("2.0" from TOML or XML), nothing else.
+      auto r = parseReal(t);
+      if (!r || std::floor(*r) != *r || std::fabs(*r) > kIntMax)
+        return fmt::format("expected an integer, got '{}'", t);
+      v = static_cast<std::int64_t>(*r);
+    }
+    ref(o) = static_cast<std::remove_reference_t<decltype(ref(o))>>(*v);
+    return {};
+  };
+  s.numeric = [ref](const PlannerOptions& o) -> std::optional<double> {
+    return static_cast<double>(ref(const_cast<PlannerOptions&>(o)));
+  };
+  return s;
+}
+
+template <class Ref>
+OptionSpec realOpt(RowHead h, Ref ref, double min, double max) {
+  OptionSpec s{h.name, h.alias, OptionKind::Real, min, max, {}, h.help, h.templKey, {}, {}, {}};
+  s.get = [ref](const PlannerOptions& o) { return formatReal(ref(const_cast<PlannerOptions&>(o))); };
+  s.set = [ref](PlannerOptions& o, std::string_view t) -> std::string {
+    auto v = parseReal(t);
+    if (!v) return fmt::format("expected a number, got '{}'", t);
+    ref(o) = *v;
+    return {};
+  };
+  s.numeric = [ref](const PlannerOptions& o) -> std::optional<double> {
+    return ref(const_cast<PlannerOptions&>(o));
+  };
+  return s;
+}
+
+template <class Ref>
+OptionSpec optionalRealOpt(RowHead h, Ref ref, double min, double max) {
+  OptionSpec s{h.name, h.alias, OptionKind::OptionalReal, min, max, {}, h.help, h.templKey, {}, {}, {}};
+  s.get = [ref](const PlannerOptions& o) -> std::string {
+    const auto& v = ref(const_cast<PlannerOptions&>(o));
+    return v ? formatReal(*v) : std::string();
+  };
+  s.set = [ref](PlannerOptions& o, std::string_view t) -> std::string {
+    if (t.empty() || t == "auto") {
+      ref(o).reset();
+      return {};
+    }
+    auto v = parseReal(t);
+    if (!v) return fmt::format("expected a number or 'auto', got '{}'", t);
+    ref(o) = *v;
+    return {};
+  };
+  s.numeric = [ref](const PlannerOptions& o) -> std::optional<double> {
+    return ref(const_cast<PlannerOptions&>(o));
+  };
+  return s;
+}
+
+/// An enum option; `names[i]` is the name of enumerator i, `fromName` the matching parser.
+template <class Ref, class Parse>
+OptionSpec choiceOpt(RowHead h, Ref ref, std::vector<std::string> names, Parse fromName) {
+  OptionSpec s{h.name, h.alias, OptionKind::Choice, 0, 0, names, h.help, h.templKey, {}, {}, {}};
+  s.get = [ref, names](const PlannerOptions& o) {
+    return names.at(static_cast<std::size_t>(ref(const_cast<PlannerOptions&>(o))));
+  };
+  s.set = [ref, names, fromName](PlannerOptions& o, std::string_view t) -> std::string {
+    auto v = fromName(t);
+    if (!v) return fmt::format("expected one of {}, got '{}'", fmt::join(names, "|"), t);
+    ref(o) = *v;
+    return {};
+  };
+  s.numeric = [](const PlannerOptions&) -> std::optional<double> { return std::nullopt; };
+  return s;
+}
+
+template <class Ref>
+OptionSpec textOpt(RowHead h, Ref ref) {
+  OptionSpec s{h.name, h.alias, OptionKind::Text, 0, 0, {}, h.help, h.templKey, {}, {}, {}};
+  s.get = [ref](const PlannerOptions& o) { return ref(const_cast<PlannerOptions&>(o)); };
+  s.set = [ref](PlannerOptions& o, std::string_view t) -> std::string {
+    ref(o) = std::string(t);
+    return {};
+  };
+  s.numeric = [](const PlannerOptions&) -> std::optional<double> { return std::nullopt; };
+  return s;
+}
+
+#define REDPLAN_REF(path) [](PlannerOptions& o) -> auto& { return o.path; }
+
+std::vector<OptionSpec> buildTable() {
+  constexpr double kNoMax = kIntMax;
+  const std::string so = "search/options/";
+  std::vector<OptionSpec> t;
+  // search
+  t.push_back(choiceOpt({"search.strategy", "strategy", "engine: dfs (first plan), bab, rbs-luby, rbs-geometric, lns", ""},
+                        REDPLAN_REF(search.strategy),
+                        {"dfs", "bab", "rbs-luby", "rbs-geometric", "lns"}, parseStrategy));
+  t.push_back(realOpt({"search.time-limit", "time-limit", "wall-clock limit in seconds (0 = none)", so + "total_timeout_in_s"},
+                      REDPLAN_REF(search.timeLimitSeconds), 0, 1e9));
+  t.push_back(intOpt({"search.node-limit", "node-limit", "node limit (0 = none)", ""},
+                     REDPLAN_REF(search.nodeLimit), 0, kNoMax));
+  t.push_back(intOpt({"search.fail-limit", "fail-limit", "fail limit (0 = none)", ""},
+                     REDPLAN_REF(search.failLimit), 0, kNoMax));
+  t.push_back(intOpt({"search.threads", "threads", "Gecode worker threads (>1 is not reproducible)", so + "threads"},
+                     REDPLAN_REF(search.threads), 1, 256));
+  t.push_back(intOpt({"search.restart-scale", "", "fail cutoff scale of the restart sequences", so + "cutoff"},
+                     REDPLAN_REF(search.restartScale), 1, kNoMax));
+  t.push_back(realOpt({"search.geometric-base", "", "base of the geometric cutoff sequence", ""},
+                      REDPLAN_REF(search.geometricBase), 1.01, 100));
+  t.push_back(intOpt({"search.nogoods-limit", "", "depth limit of restart nogoods (0 = no nogoods)", so + "nogoods_limit"},
+                     REDPLAN_REF(search.nogoodsLimit), 0, 1e6));
+  t.push_back(intOpt({"search.commit-distance", "", "recomputation commit distance", so + "computation_distance"},
+                     REDPLAN_REF(search.commitDistance), 1, 1e6));
+  t.push_back(intOpt({"search.adaptive-distance", "", "adaptive recomputation distance", so + "adaptive_computation_distance"},
+                     REDPLAN_REF(search.adaptiveDistance), 1, 1e6));
+  t.push_back(realOpt({"search.lns-relax", "", "LNS: probability that a decision is freed", ""},
+                      REDPLAN_REF(search.lnsRelaxProbability), 0.01, 1.0));
+  t.push_back(intOpt({"search.lns-iteration-fails", "", "LNS: fail limit of one neighbourhood", ""},
+                     REDPLAN_REF(search.lnsIterationFails), 1, kNoMax));
+  t.push_back(intOpt({"search.lns-proof-every", "", "LNS: a complete run every N neighbourhoods (0 = never)", ""},
+                     REDPLAN_REF(search.lnsProofEvery), 0, 1e6));
+  t.push_back(boolOpt({"search.random-tie-break", "", "break variable-selection ties at random (seeded)", ""},
+                      REDPLAN_REF(search.randomTieBreak)));
+  // flow
+  t.push_back(boolOpt({"flow.integral", "", "integral flows (false: LP relaxation only, a bound)", ""},
+                      REDPLAN_REF(flow.integral)));
+  t.push_back(boolOpt({"flow.fast-path", "", "successive shortest paths when exact", ""},
+                      REDPLAN_REF(flow.allowFastPath)));
+  t.push_back(boolOpt({"flow.explain", "", "explain infeasible transport", ""},
+                      REDPLAN_REF(flow.explain)));
+  t.push_back(intOpt({"flow.max-explanation-solves", "", "cap on MIP re-solves per explanation", ""},
+                     REDPLAN_REF(flow.maxExplanationSolves), 0, 1e6));
+  t.push_back(realOpt({"flow.lp-time-limit", "", "time limit per LP solve in seconds (0 = none)", ""},
+                      REDPLAN_REF(flow.limits.timeLimitSeconds), 0, 1e9));
+  t.push_back(intOpt({"flow.lp-iteration-limit", "", "simplex iterations per LP (0 = none)", ""},
+                     REDPLAN_REF(flow.limits.iterationLimit), 0, 1e9));
+  // model
+  const std::string ru = so + "role-usage/";
+  t.push_back(intOpt({"model.psi-mobile", "psi-mobile", "extra mobile agents per requirement beyond a minimal composition", ru + "mobile/bound-offset"},
+                     REDPLAN_REF(model.psiMobile), 0, 64));
+  t.push_back(intOpt({"model.psi-immobile", "psi-immobile", "extra immobile agents per requirement", ru + "immobile/bound-offset"},
+                     REDPLAN_REF(model.psiImmobile), 0, 64));
+  t.push_back(realOpt({"model.alpha", "", "weight of E / E_max in the cost", ""},
+                      REDPLAN_REF(model.semantics.alpha), -1e9, 1e9));
+  t.push_back(realOpt({"model.beta", "", "weight of SAT in the cost", ""},
+                      REDPLAN_REF(model.semantics.beta), -1e9, 1e9));
+  t.push_back(realOpt({"model.epsilon", "", "weight of SAF in the cost", ""},
+                      REDPLAN_REF(model.semantics.epsilon), -1e9, 1e9));
+  t.push_back(optionalRealOpt({"model.energy-max", "energy-max", "E_max in kWh (empty/auto: derived from the mission)", ""},
+                              REDPLAN_REF(model.semantics.eMaxKwh), 1e-9, 1e12));
+  t.push_back(boolOpt({"model.allow-partial", "allow-partial", "requirements may be left unsatisfied", ""},
+                      REDPLAN_REF(model.semantics.allowPartial)));
+  t.push_back(realOpt({"model.min-activity", "min-activity", "minimum duration of every requirement in seconds (upstream: 1800)", ""},
+                      REDPLAN_REF(model.semantics.minActivitySeconds), 0, 1e9));
+  t.push_back(boolOpt({"model.templ-compat", "templ-compat", "upstream readings of minCard/maxCard and min/maxDistinct", ""},
+                      REDPLAN_REF(model.semantics.templCompat)));
+  t.push_back(choiceOpt({"model.rho", "", "reconfiguration-time formula: paper or upstream", ""},
+                        REDPLAN_REF(model.semantics.rho), {"paper", "upstream"},
+                        [](std::string_view s) { return cp::parseRhoVariant(s); }));
+  // Names in enumerator order of cp::DistanceMetric; parsed by cp/mission's parser.
+  t.push_back(choiceOpt({"model.distance", "", "distance metric: auto, cartesian, great-circle, legacy-swapped-mercator", ""},
+                        REDPLAN_REF(model.semantics.distance),
+                        {"auto", "cartesian", "great-circle", "legacy-swapped-mercator"},
+                        [](std::string_view s) { return cp::parseDistanceMetric(std::string(s)); }));
+  t.push_back(choiceOpt({"model.formulation", "", "route formulation: layered or visits (docs/model.md)", ""},
+                        REDPLAN_REF(model.formulation), {"layered", "visits"},
+                        [](std::string_view s) -> std::optional<cp::RouteFormulation> {
+                          if (s == "layered") return cp::RouteFormulation::Layered;
+                          if (s == "visits") return cp::RouteFormulation::Visits;
+                          return std::nullopt;
+                        }));
+  t.push_back(boolOpt({"model.symmetry-breaking", "", "lex-order interchangeable agents", ""},
+                      REDPLAN_REF(model.symmetryBreaking)));
+  t.push_back(intOpt({"model.horizon-max", "", "upper bound of every timepoint in seconds (0 = derived)", ""},
+                     REDPLAN_REF(model.horizonMaxSeconds), 0, 2e9));
+  t.push_back(intOpt({"model.safety-resolution", "", "SAF is an integer in [0, this]", ""},
+                     REDPLAN_REF(model.safetyResolution), 10, 1e8));
+  t.push_back(intOpt({"model.cost-resolution", "", "integer cost units per unit of the real cost", ""},
+                     REDPLAN_REF(model.costResolution), 10, 1e8));
+  // output
+  t.push_back(textOpt({"output.plan-file", "out", "plan JSON, written atomically at the end and after each improvement", ""},
+                      REDPLAN_REF(output.planFile)));
+  t.push_back(boolOpt({"output.json", "json", "print the final summary as JSON on stdout", ""},
+                      REDPLAN_REF(output.json)));
+  t.push_back(boolOpt({"output.progress", "", "progress lines on stderr", ""},
+                      REDPLAN_REF(output.progress)));
+  // seed: the only top-level option; its TOML key is `seed` at the root.
+  t.push_back(intOpt({"seed", "seed", "master seed of every random choice", ""},
+                     REDPLAN_REF(seed), 0, kNoMax));
+  return t;
+}
+
+#undef REDPLAN_REF
+
+}  // namespace
+
+const std::vector<OptionSpec>& optionTable() {
+  static const std::vector<OptionSpec> table = buildTable();
+  return table;
+}
+
+const OptionSpec* findOption(std::string_view name) {
+  for (const auto& s : optionTable())
+    if (s.name == name || (!s.alias.empty() && s.alias == name)) return &s;
+  return nullptr;
+}
+
+bool applyOption(PlannerOptions& options, std::string_view name, std::string_view text,
+                 const SourcePos& pos, Diagnostics& diags) {
+  const OptionSpec* spec = findOption(name);
+  if (spec == nullptr) {
+    diags.error(pos, fmt::format("unknown option '{}'", name));
+    return false;
+  }
+  if (std::string err = spec->set(options, text); !err.empty()) {
+    diags.error(pos, fmt::format("option {}: {}", spec->name, err));
+    return false;
+  }
+  return true;
+}
+
+void checkOptions(const PlannerOptions& options, Diagnostics& diags, const std::string& origin) {
+  SourcePos pos{origin, 0, 0};
+  for (const auto& s : optionTable()) {
+    auto v = s.numeric(options);
+    if (!v) continue;
+    if (*v < s.min || *v > s.max)
+      diags.error(pos, fmt::format("option {} = {} is outside [{}, {}]", s.name, s.get(options),
+                                   s.min, s.max));
+  }
+  if (options.search.threads > 1 && options.search.strategy == Strategy::Lns)
+    diags.warning(pos, "option search.strategy = lns runs its neighbourhoods with search.threads workers");
+}
+
+std::string printOptions(const PlannerOptions& options) {
+  std::string out = "# redplan options (TOML); every option with its current value\n";
+  std::string section;
+  // `seed` lives at the root, so it is printed before the first table.
+  for (const auto& s : optionTable()) {
+    if (s.name.find('.') != std::string::npos) continue;
+    out += fmt::format("# {}\n{} = {}\n", s.help, s.name, s.get(options));
+  }
+  for (const auto& s : optionTable()) {
+    auto dot = s.name.find('.');
+    if (dot == std::string::npos) continue;
+    std::string sec = s.name.substr(0, dot);
+    if (sec != section) {
+      out += fmt::format("\n[{}]\n", sec);
+      section = sec;
+    }
+    std::string value = s.get(options);
+    std::string key = s.name.substr(dot + 1);
+    switch (s.kind) {
+      case OptionKind::Choice:
+      case OptionKind::Text:
+        out += fmt::format("# {}\n{} = \"{}\"\n", s.help, key, value);
+        break;
+      case OptionKind::OptionalReal:
+        if (value.empty())
+          out += fmt::format("# {}\n{} = \"auto\"\n", s.help, key);
+        else
+          out += fmt::format("# {}\n{} = {}\n", s.help, key, value);
+        break;
+      default:
+        out += fmt::format("# {}\n{} = {}\n", s.help, key, value);
+    }
+  }
+  return out;
+}
+
+std::string_view toString(Strategy s) {
+  switch (s) {
+    case Strategy::Dfs: return "dfs";
+    case Strategy::Bab: return "bab";
+    case Strategy::RbsLuby: return "rbs-luby";
+    case Strategy::RbsGeometric: return "rbs-geometric";
+    case Strategy::Lns: return "lns";
+  }
+  return "bab";
+}
+
+std::optional<Strategy> parseStrategy(std::string_view s) {
+  for (Strategy v : {Strategy::Dfs, Strategy::Bab, Strategy::RbsLuby, Strategy::RbsGeometric,
+                     Strategy::Lns})
+    if (toString(v) == s) return v;
+  return std::nullopt;
+}
+
+std::uint32_t deriveSeed(std::uint64_t masterSeed, std::uint64_t stream) {
+  std::uint64_t z = masterSeed + 0x9e3779b97f4a7c15ULL * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  auto s = static_cast<std::uint32_t>(z ^ (z >> 32));
+  return s == 0 ? 1u : s;  // Gecode::Rnd rejects nothing, but a zero seed reads as "unseeded"
+}
+
+}  // namespace redplan::search
