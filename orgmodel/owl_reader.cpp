@@ -36,9 +36,10 @@ std::string describeSearch(const std::string& iri, const Catalog& catalog,
   std::string dirs;
   for (const auto& d : catalog.searchPath) dirs += (dirs.empty() ? "" : ", ") + d.string();
   return fmt::format(
-      "searched {} candidate path(s): catalog entries [{}]; file names {}{{.owl,.ttl,.nt,.trig,.json,.nquads}} in "
-      "directories [{}] (the network is never used)",
-      searched.size(), fmt::join(entries, ", "), Catalog::canonicalStem(iri), dirs);
+      "searched {} candidate path(s): {}file names {}{{.owl,.ttl,.nt,.trig,.json,.nquads}} in directories [{}] "
+      "(the network is never used)",
+      searched.size(), entries.empty() ? std::string("no catalog entry; ") : fmt::format("catalog entries [{}]; ", fmt::join(entries, ", ")),
+      Catalog::canonicalStem(iri), dirs);
 }
 
 }  // namespace

@@ -78,11 +78,18 @@ void onLog(void* userData, raptor_log_message* message) {
   auto* state = static_cast<ParseState*>(userData);
   if (message->level < RAPTOR_LOG_LEVEL_WARN) return;
   SourcePos pos{state->sourceName, 0, 0};
-  if (message->locator) {
-    pos.line = message->locator->line > 0 ? message->locator->line : 0;
-    pos.column = message->locator->column > 0 ? message->locator->column : 0;
+  // libxml2 errors arrive without a locator: the parser's current position is where it stopped.
+  const raptor_locator* loc = message->locator;
+  if ((!loc || loc->line <= 0) && state->parser) loc = raptor_parser_get_locator(state->parser);
+  if (loc) {
+    pos.line = loc->line > 0 ? loc->line : 0;
+    pos.column = loc->column > 0 ? loc->column : 0;
   }
   std::string text = message->text ? message->text : "unknown parser error";
+  // libxml2 names the opening tag's line as 0 when fed from memory; that number only misleads.
+  for (auto at = text.find(" line 0"); at != std::string::npos; at = text.find(" line 0"))
+    text.erase(at, 7);
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
   if (message->level == RAPTOR_LOG_LEVEL_WARN) {
     state->diags->warning(pos, "RDF: " + text);
     return;
