@@ -45,6 +45,14 @@ void EnergyBound::reschedule(Space& home) {
   e_.reschedule(home, *this, Int::PC_INT_BND);
 }
 
+std::size_t EnergyBound::dispose(Space& home) {
+  used_.cancel(home, *this, Int::PC_BOOL_VAL);
+  h_.cancel(home, *this, Int::PC_INT_BND);
+  e_.cancel(home, *this, Int::PC_INT_BND);
+  (void)Propagator::dispose(home);
+  return sizeof(*this);
+}
+
 ExecStatus EnergyBound::propagate(Space& home, const ModEventDelta&) {
   bool changed = true;
   while (changed) {

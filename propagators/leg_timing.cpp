@@ -133,11 +133,10 @@ ExecStatus LegTiming::propagate(Space& home, const ModEventDelta&) {
     auto it = travel.find(leg);
     need = std::max<long long>(need, (it != travel.end() ? it->second : 0) + reconfigurationSeconds(ks, d));
   }
-  if (need > 0) {
-    if (static_cast<long long>(t0_.min()) + need > Int::Limits::max) return ES_FAILED;
-    GECODE_ME_CHECK(t1_.gq(home, static_cast<int>(t0_.min() + need)));
-    GECODE_ME_CHECK(t0_.lq(home, static_cast<int>(t1_.max() - need)));
-  }
+  // need >= 0: the layers are ordered in time even without a leg.
+  if (static_cast<long long>(t0_.min()) + need > Int::Limits::max) return ES_FAILED;
+  GECODE_ME_CHECK(t1_.gq(home, static_cast<int>(t0_.min() + need)));
+  GECODE_ME_CHECK(t0_.lq(home, static_cast<int>(t1_.max() - need)));
   // 2. A mobile agent at a known place cannot go where it cannot arrive within the largest gap.
   const long long maxGap = static_cast<long long>(t1_.max()) - t0_.min();
   for (int a = 0; a < n; ++a) {

@@ -9,7 +9,7 @@
 // always late enough, since every member has arrived by tau_k.
 // Before all positions are known the bound uses the members that are certain (rho and travel
 // both grow with the group); the propagator also removes destinations a mobile agent cannot reach
-// within the largest possible gap.
+// within the largest possible gap. Without any leg the gap is still >= 0 (layers are ordered).
 #pragma once
 
 #include <gecode/int.hh>

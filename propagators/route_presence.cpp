@@ -51,6 +51,13 @@ void RoutePresence::reschedule(Space& home) {
   pos_.reschedule(home, *this, Int::PC_INT_DOM);
 }
 
+std::size_t RoutePresence::dispose(Space& home) {
+  x_.cancel(home, *this, Int::PC_BOOL_VAL);
+  pos_.cancel(home, *this, Int::PC_INT_DOM);
+  (void)Propagator::dispose(home);
+  return sizeof(*this);
+}
+
 ExecStatus RoutePresence::propagate(Space& home, const ModEventDelta&) {
   bool changed = true;
   while (changed) {

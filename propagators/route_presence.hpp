@@ -33,6 +33,7 @@ class RoutePresence : public Gecode::Propagator {
   Gecode::PropCost cost(const Gecode::Space& home, const Gecode::ModEventDelta& med) const override;
   void reschedule(Gecode::Space& home) override;
   Gecode::ExecStatus propagate(Gecode::Space& home, const Gecode::ModEventDelta& med) override;
+  std::size_t dispose(Gecode::Space& home) override;
 
  private:
   RoutePresence(Gecode::Home home, Gecode::ViewArray<Gecode::Int::BoolView>& x,

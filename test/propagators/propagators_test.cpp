@@ -1,0 +1,176 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Every custom propagator against a brute-force checker on tiny domains (propagator_check.hpp).
+#include <doctest/doctest.h>
+
+#include "propagator_check.hpp"
+#include "propagators/argument_error.hpp"
+#include "propagators/composition_support.hpp"
+#include "propagators/energy_bound.hpp"
+#include "propagators/leg_timing.hpp"
+#include "propagators/reliability_bound.hpp"
+#include "propagators/route_presence.hpp"
+#include "propagators/transport_capacity.hpp"
+
+using namespace redplan;
+using namespace redplan::propagators;
+using redplan::test::CheckSpace;
+using redplan::test::checkPropagator;
+
+namespace {
+std::vector<LinearRow> sampleRows() {
+  return {LinearRow{{2, 1, 0}, 3, true, "Camera"}, LinearRow{{0, 1, 1}, 2, true, "PowerSource"},
+          LinearRow{{1, 0, 1}, 4, false, "mass"}};
+}
+std::vector<ReliabilityFactor> sampleFactors() {
+  ReliabilityFactor a;
+  a.perType = {1, 2};
+  a.required = 2;
+  a.failureKind = 2;  // Weibull: time-dependent
+  a.eta = 3.0;
+  a.beta = 2.0;
+  ReliabilityFactor b;
+  b.perType = {1, 0};
+  b.required = 1;
+  b.failureKind = 0;
+  b.p = 0.1;
+  return {a, b};
+}
+}  // namespace
+
+TEST_SUITE("propagators") {
+  TEST_CASE("composition support: matches the linear rows on every assignment") {
+    const auto rows = sampleRows();
+    checkPropagator({{0, 3}, {0, 3}, {0, 3}},
+                    [&](CheckSpace& s) { compositionSupport(s, Gecode::IntVarArgs(s.x), rows); },
+                    [&](const std::vector<int>& a) { return satisfiesRows(rows, a); });
+  }
+
+  TEST_CASE("composition support: bounds follow from one row") {
+    CheckSpace s({{0, 5}, {0, 5}});
+    compositionSupport(s, Gecode::IntVarArgs(s.x), {LinearRow{{2, 0}, 5, true, "c"}, LinearRow{{1, 1}, 4, false, "p"}});
+    REQUIRE(s.status() != Gecode::SS_FAILED);
+    CHECK(s.x[0].min() == 3);  // 2 n0 >= 5
+    CHECK(s.x[1].max() == 1);  // n0 + n1 <= 4 with n0 >= 3
+  }
+
+  TEST_CASE("composition support: misuse is an ArgumentError") {
+    CheckSpace s({{0, 1}});
+    CHECK_THROWS_AS(compositionSupport(s, Gecode::IntVarArgs(s.x), {LinearRow{{1, 1}, 1, true, ""}}), ArgumentError);
+  }
+
+  TEST_CASE("reliability bound: r is floor(K R) for counts and a time-dependent interval") {
+    const auto factors = sampleFactors();
+    constexpr int kRes = 40;
+    // x = n0, n1, ts, te, r
+    checkPropagator({{0, 2}, {0, 2}, {0, 2}, {1, 3}, {0, kRes}},
+                    [&](CheckSpace& s) { reliabilityBound(s, {s.x[0], s.x[1]}, s.x[2], s.x[3], s.x[4], factors, kRes); },
+                    [&](const std::vector<int>& a) {
+                      return a[4] == scaledReliability(factors, {a[0], a[1]}, a[2], a[3], kRes);
+                    },
+                    400);
+  }
+
+  TEST_CASE("reliability bound: the paper's SherpaTT example gives 0.8125") {
+    // Localization, Locomotion, Mapping, PowerSource 1/1 and Camera 1 of 2, all p = 0.95.
+    std::vector<ReliabilityFactor> f;
+    for (int i = 0; i < 4; ++i) f.push_back(ReliabilityFactor{{1}, 1, 0, 0.05, 0, 0, 1, ""});
+    f.push_back(ReliabilityFactor{{2}, 1, 0, 0.05, 0, 0, 1, "Camera"});
+    CHECK(reliabilityOf(f, {1}, 0, 1) == doctest::Approx(0.81247).epsilon(1e-4));
+    CHECK(rsub(2, 1, 0.9) == 0.0);
+  }
+
+  TEST_CASE("transport capacity: legs within capacity on every assignment") {
+    TransportData data;
+    data.locations = 3;
+    // agents: carrier cap 1, carrier cap 2, payload 1, payload 2; dimension 1: a class limit
+    data.demand = {{0, 0, 1, 2}, {0, 0, 1, 0}};
+    data.capacity = {{1, 2, 0, 0}, {0, 1, 0, 0}};
+    checkPropagator({{0, 2}, {0, 2}, {0, 2}, {0, 2}, {0, 2}, {0, 2}, {0, 2}, {0, 2}},
+                    [&](CheckSpace& s) {
+                      transportCapacity(s, {s.x[0], s.x[1], s.x[2], s.x[3]}, {s.x[4], s.x[5], s.x[6], s.x[7]}, data);
+                    },
+                    [&](const std::vector<int>& a) {
+                      return legsWithinCapacity(data, {a[0], a[1], a[2], a[3]}, {a[4], a[5], a[6], a[7]});
+                    });
+  }
+
+  TEST_CASE("transport capacity: an indispensable carrier is forced onto the leg") {
+    TransportData data;
+    data.locations = 2;
+    data.demand = {{0, 0, 2}};
+    data.capacity = {{1, 2, 0}};
+    CheckSpace s({{0, 0}, {0, 1}, {0, 0}, {0, 1}, {0, 1}, {1, 1}});
+    transportCapacity(s, {s.x[0], s.x[1], s.x[2]}, {s.x[3], s.x[4], s.x[5]}, data);
+    REQUIRE(s.status() != Gecode::SS_FAILED);
+    CHECK(s.x[1].assigned());
+    CHECK(s.x[4].val() == 1);  // the capacity-2 carrier goes 0 -> 1
+  }
+
+  TEST_CASE("route presence: served requirements fix the route over their layers") {
+    PresenceData data{{0, 1, 1}, {0, 1, 2}, {1, 2, 2}};
+    checkPropagator({{0, 1}, {0, 1}, {0, 1}, {0, 2}, {0, 2}, {0, 2}},
+                    [&](CheckSpace& s) {
+                      routePresence(s, {s.boolOf(0), s.boolOf(1), s.boolOf(2)}, {s.x[3], s.x[4], s.x[5]}, data);
+                    },
+                    [&](const std::vector<int>& a) { return presenceHolds(data, {a[0], a[1], a[2]}, {a[3], a[4], a[5]}); });
+  }
+
+  TEST_CASE("leg timing: the gap holds travel plus reconfiguration on every assignment") {
+    LegTimingData data;
+    data.locations = 2;
+    data.layer = 1;
+    data.type = {0, 0, 1};
+    data.mobile = {true, true, false};
+    data.travel = {{0, 2, 2, 0}, {0, 100, 100, 0}};
+    data.coalitionSeconds = 1;
+    data.agentSeconds = 1;
+    // pos agent-major: agent a layers 0..2 at x[3a..3a+2]; then t1 (layer 1), t2 (layer 2)
+    std::vector<std::pair<int, int>> dom(9, {0, 1});
+    dom.push_back({0, 3});
+    dom.push_back({0, 9});
+    auto posOf = [](const std::vector<int>& a) {
+      return std::vector<std::vector<int>>{{a[0], a[1], a[2]}, {a[3], a[4], a[5]}, {a[6], a[7], a[8]}};
+    };
+    checkPropagator(dom,
+                    [&](CheckSpace& s) {
+                      Gecode::IntVarArgs pos;
+                      for (int i = 0; i < 9; ++i) pos << s.x[i];
+                      legTiming(s, pos, s.x[9], s.x[10], data);
+                    },
+                    [&](const std::vector<int>& a) { return a[10] - a[9] >= requiredGap(data, posOf(a)); }, 400);
+  }
+
+  TEST_CASE("leg timing: rho of the paper formula and of the upstream sum") {
+    LegTimingData d;
+    CHECK(reconfigurationSeconds({-1, -2}, d) == 600 * 2 + 100 * 2);
+    CHECK(reconfigurationSeconds({5, 5, 5}, d) == 0);
+    d.upstreamFormula = true;
+    d.agentSeconds = 180;
+    CHECK(reconfigurationSeconds({5, 5, -3}, d) == (600 + 180 * 2) + (600 + 180));
+  }
+
+  TEST_CASE("energy bound: e is floor(scale * power * H) on every assignment") {
+    const std::vector<double> power{2.0, 3.0, 0.5};
+    const double scale = 0.5;
+    checkPropagator({{0, 1}, {0, 1}, {0, 1}, {0, 5}, {0, 16}},
+                    [&](CheckSpace& s) {
+                      energyBound(s, {s.boolOf(0), s.boolOf(1), s.boolOf(2)}, s.x[3], s.x[4], power, scale);
+                    },
+                    [&](const std::vector<int>& a) {
+                      const double w = power[0] * a[0] + power[1] * a[1] + power[2] * a[2];
+                      return a[4] == scaledEnergy(scale, w, a[3]);
+                    });
+  }
+
+  TEST_CASE("energy bound: a committed agent and the horizon's minimum bound the energy") {
+    CheckSpace s({{1, 1}, {0, 1}, {10, 20}, {0, 1000}});
+    energyBound(s, {s.boolOf(0), s.boolOf(1)}, s.x[2], s.x[3], {100.0, 50.0}, 0.1);
+    REQUIRE(s.status() != Gecode::SS_FAILED);
+    CHECK(s.x[3].min() == 100);  // 0.1 * 100 W * 10 s
+    CHECK(s.x[3].max() == 300);  // 0.1 * 150 W * 20 s
+    Gecode::rel(s, s.x[3], Gecode::IRT_LQ, 140);
+    REQUIRE(s.status() != Gecode::SS_FAILED);
+    CHECK(s.x[1].val() == 0);   // the second agent no longer fits
+    CHECK(s.x[2].max() == 14);  // and the horizon is capped
+  }
+}
