@@ -4,6 +4,9 @@
 // (a few km on a 1737 km sphere) that lunar missions have.
 #include "cp/mission/distances.hpp"
 
+#include "cp/mission/mission.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -36,6 +39,28 @@ double legacySwappedMercatorDistance(double lat1, double lon1, double lat2, doub
   project(lat1, lon1, x1, y1);
   project(lat2, lon2, x2, y2);
   return std::hypot(x1 - x2, y1 - y2);
+}
+
+Eigen::MatrixXd distanceMatrix(const std::vector<Location>& locs, DistanceMetric metric) {
+  const auto n = static_cast<Eigen::Index>(locs.size());
+  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = i + 1; j < n; ++j) {
+      const auto &a = locs[static_cast<std::size_t>(i)], &b = locs[static_cast<std::size_t>(j)];
+      double v = 0;
+      switch (metric) {
+        case DistanceMetric::GreatCircle:
+          v = greatCircleDistance(a.latitude, a.longitude, b.latitude, b.longitude, a.radius);
+          break;
+        case DistanceMetric::LegacySwappedMercator:
+          v = legacySwappedMercatorDistance(a.latitude, a.longitude, b.latitude, b.longitude, a.radius);
+          break;
+        default: v = euclideanDistance(a.x, a.y, a.z, b.x, b.y, b.z); break;
+      }
+      d(i, j) = d(j, i) = v;
+    }
+  }
+  return d;
 }
 
 }  // namespace redplan::cp

@@ -5,6 +5,12 @@
 // only to reproduce the paper's energy numbers.
 #pragma once
 
+#include <Eigen/Core>
+
+#include <vector>
+
+#include "cp/mission/mission_spec.hpp"
+
 namespace redplan::cp {
 
 /// Euclidean distance of two cartesian points (metres).
@@ -15,5 +21,10 @@ namespace redplan::cp {
 /// latitude as longitude and vice versa; the planar distance of the projections.
 [[nodiscard]] double legacySwappedMercatorDistance(double lat1, double lon1, double lat2, double lon2,
                                                    double radius);
+
+struct Location;
+/// Symmetric distance matrix (metres) of `locations` under `metric` (Auto is not allowed here:
+/// resolve it first). Euclidean uses x/y/z, the others latitude/longitude on each location's radius.
+[[nodiscard]] Eigen::MatrixXd distanceMatrix(const std::vector<Location>& locations, DistanceMetric metric);
 
 }  // namespace redplan::cp

@@ -14,6 +14,7 @@
 #include "cp/mission/distances.hpp"
 #include "cp/mission/mission.hpp"
 #include "cp/mission/mission_names.hpp"
+#include "cp/mission/start_timepoints.hpp"
 #include "orgmodel/agent_properties.hpp"
 #include "orgmodel/mobility.hpp"
 #include "orgmodel/vocabulary.hpp"
@@ -455,37 +456,7 @@ void MissionBuilder::buildModelConstraints() {
 // from < to); requirements starting there name where agents start (semantics §2). Agents of a
 // type are handed out in requirement order: Type#0.. to the first start requirement, and so on.
 void MissionBuilder::placeAgents() {
-  const std::size_t n = m_->timepoints_.size();
-  std::vector<std::vector<std::size_t>> before(n);  // before[b] = {a : a <= b}
-  for (const auto& r : m_->relations_) {
-    const auto a = r.lhs.index(), b = r.rhs.index();
-    switch (r.kind) {
-      case TemporalRelationKind::Less:
-      case TemporalRelationKind::LessOrEqual: before[b].push_back(a); break;
-      case TemporalRelationKind::Greater:
-      case TemporalRelationKind::GreaterOrEqual: before[a].push_back(b); break;
-      case TemporalRelationKind::Equal:
-        before[b].push_back(a);
-        before[a].push_back(b);
-        break;
-      default: break;
-    }
-  }
-  // pred[t][a]: a <=* t. t is minimal iff everything before it is also after it (same cycle).
-  std::vector<std::vector<char>> pred(n, std::vector<char>(n, 0));
-  for (std::size_t t = 0; t < n; ++t) {
-    std::vector<std::size_t> stack{t};
-    while (!stack.empty()) {
-      const auto v = stack.back();
-      stack.pop_back();
-      for (auto u : before[v])
-        if (!pred[t][u]) pred[t][u] = 1, stack.push_back(u);
-    }
-  }
-  std::vector<char> minimal(n, 1);
-  for (std::size_t t = 0; t < n; ++t)
-    for (std::size_t a = 0; a < n && minimal[t]; ++a)
-      if (a != t && pred[t][a] && !pred[a][t]) minimal[t] = 0;
+  const auto minimal = minimalTimepoints(m_->timepoints_.size(), m_->relations_);
   for (auto& req : m_->requirements_) req.start = minimal[req.from.index()] != 0;
 
   for (const auto& e : m_->pool_) {
@@ -536,25 +507,11 @@ void MissionBuilder::computeDistances() {
     diags_.error(locs.front().pos, fmt::format("distance metric {} does not apply to {} locations", toString(metric),
                                                latlong ? "latitude/longitude" : "cartesian"));
   m_->metric_ = metric;
-  m_->distances_ = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-  if (diags_.hasErrors()) return;
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const auto &a = locs[i], &b = locs[j];
-      double d = 0;
-      switch (metric) {
-        case DistanceMetric::GreatCircle:
-          d = greatCircleDistance(a.latitude, a.longitude, b.latitude, b.longitude, a.radius);
-          break;
-        case DistanceMetric::LegacySwappedMercator:
-          d = legacySwappedMercatorDistance(a.latitude, a.longitude, b.latitude, b.longitude, a.radius);
-          break;
-        default: d = euclideanDistance(a.x, a.y, a.z, b.x, b.y, b.z); break;
-      }
-      m_->distances_(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = d;
-      m_->distances_(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(i)) = d;
-    }
+  if (diags_.hasErrors()) {
+    m_->distances_ = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+    return;
   }
+  m_->distances_ = distanceMatrix(locs, metric);
   for (const auto& e : m_->pool_) {
     const double v = orgmodel::atomicProperty(om(), e.type, orgmodel::vocab::kNominalVelocity, 0.0);
     m_->velocities_.push_back(v);

@@ -18,8 +18,8 @@ orgmodel::LoadResult loadModelCached(const std::string& name, const orgmodel::Ca
   static std::mutex mutex;
   static std::map<std::string, orgmodel::LoadResult> cache;
   std::string key = name;
-  for (const auto& p : catalog.searchPath) key += "\n" + p.string();
-  for (const auto& [iri, p] : catalog.explicitMap) key += "\n" + iri + "=" + p.string();
+  for (const auto& p : catalog.searchPath) key += fmt::format("\n{}", p.string());
+  for (const auto& [iri, p] : catalog.explicitMap) key += fmt::format("\n{}={}", iri, p.string());
   std::lock_guard lock(mutex);
   auto it = cache.find(key);
   if (it != cache.end()) return it->second;
