@@ -21,7 +21,8 @@ struct Catalog {
   std::map<std::string, std::filesystem::path> explicitMap;  ///< IRI -> file (catalog file entries)
 
   /// Search path from the REDPLAN_ONTOLOGY_PATH environment variable (colon-separated) plus
-  /// the bundled missions/orgmodels/ directory of this source tree.
+  /// the bundled missions/orgmodels/owl/ directory (found next to the executable, else in the
+  /// source tree the library was built from; docs/orgmodel.md "Catalog").
   static Catalog fromEnvironment();
   /// Add entries of a catalog file (docs/orgmodel.md: one `IRI = path` per line, TOML).
   bool addCatalogFile(const std::filesystem::path& file, Diagnostics& diags);
