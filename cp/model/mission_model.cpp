@@ -455,11 +455,12 @@ double MissionModel::realCost() const {
 }
 
 namespace {
-/// Positions: stay where the agent was at the previous layer if possible, else the smallest value.
+/// Positions, branched layer by layer (index i = layer * agents + agent): stay where the agent
+/// was at the previous layer if possible, else the smallest location.
 int stayValue(const Space& home, IntVar x, int i) {
   const auto& m = static_cast<const MissionModel&>(home);
-  const int K = static_cast<int>(m.instance().layerOrder.size());
-  const int a = i / K, k = i % K;
+  const int A = static_cast<int>(m.instance().agents.size());
+  const int a = i % A, k = i / A;
   if (k > 0) {
     IntVar prev = m.position(a, k - 1);
     if (prev.assigned() && x.in(prev.val())) return prev.val();
@@ -469,11 +470,16 @@ int stayValue(const Space& home, IntVar x, int i) {
 }  // namespace
 
 void MissionModel::branchDefault() {
+  const auto& in = *instance_;
+  const int A = nAgents(in), K = nLayers(in);
   branch(*this, satisfied_, BOOL_VAR_NONE(), BOOL_VAL_MAX());
   branch(*this, composition_, INT_VAR_NONE(), INT_VAL_MIN());
   branch(*this, assignment_, BOOL_VAR_NONE(), BOOL_VAL_MAX());
-  // Routes agent by agent (positions_ is agent-major); the value function keeps agents in place.
-  branch(*this, positions_, INT_VAR_NONE(), INT_VAL(&stayValue));
+  // Routes layer by layer, so leg timing and capacity see whole gaps early.
+  IntVarArgs layerMajor;
+  for (int k = 0; k < K; ++k)
+    for (int a = 0; a < A; ++a) layerMajor << position(a, k);
+  branch(*this, layerMajor, INT_VAR_NONE(), INT_VAL(&stayValue));
   branch(*this, times_, INT_VAR_NONE(), INT_VAL_MIN());
 }
 
