@@ -54,15 +54,45 @@ const FailureModel* failureModelOf(const OrganizationModel& model, const Iri& co
   return nullptr;
 }
 
+namespace {
+// Upstream-style allocation: every component instance serves one requirement; requirement
+// classes with more ancestors (more specific) take all matching unused instances first.
+std::map<Iri, std::uint32_t> exclusiveAvailability(const OrganizationModel& model, const ModelPool& pool,
+                                                   const Requirement& requirement) {
+  ComponentCounts left = resourcesOf(model, pool);
+  for (const auto& [type, count] : pool) left[type] += count;  // an agent is an instance of its type
+  std::vector<Iri> order;
+  for (const auto& [cls, req] : requirement) order.push_back(cls);
+  auto depth = [&](const Iri& c) {
+    auto it = model.classes.find(c);
+    return it == model.classes.end() ? std::size_t{0} : it->second.ancestors.size();
+  };
+  std::stable_sort(order.begin(), order.end(), [&](const Iri& a, const Iri& b) { return depth(a) > depth(b); });
+  std::map<Iri, std::uint32_t> out;
+  for (const auto& cls : order) {
+    std::uint32_t n = 0;
+    for (auto& [have, k] : left)
+      if (k > 0 && model.isSubClassOf(have, cls)) {
+        n += k;
+        k = 0;
+      }
+    out[cls] = n;
+  }
+  return out;
+}
+}  // namespace
+
 ReliabilityResult reliability(const OrganizationModel& model, const ModelPool& pool, const Requirement& requirement,
                               const ReliabilityOptions& options) {
   ReliabilityResult result;
+  std::map<Iri, std::uint32_t> exclusive;
+  if (options.exclusiveInstances) exclusive = exclusiveAvailability(model, pool, requirement);
   for (const auto& [cls, req] : requirement) {
     if (req == 0) continue;
     ReliabilityTerm term;
     term.component = cls;
     term.required = req;
-    term.available = availability(model, pool, cls);
+    term.available = options.exclusiveInstances ? exclusive[cls] : availability(model, pool, cls);
     if (options.constantSurvival) {
       term.survival = *options.constantSurvival;
     } else {

@@ -31,6 +31,10 @@ struct ReliabilityOptions {
   /// Model for classes without a failure model in the organisation model (and no ancestor with one);
   /// upstream's default Weibull(eta = 36000 s, beta = 1).
   FailureModel defaultModel{FailureModel::Kind::Weibull, 0.0, 0.0, 36000.0, 1.0, {}};
+  /// false (semantics §1): avl_i counts every instance of class i or a subclass, so one instance
+  /// may count for two requirements (a Camera for "Camera" and for "Sensor"). true (upstream):
+  /// each instance serves one requirement; the most specific requirement classes take theirs first.
+  bool exclusiveInstances = false;
 };
 
 /// One factor of the product.

@@ -8,7 +8,7 @@
 
 namespace redplan::orgmodel {
 
-const char* toString(SupportKind kind) {
+const char* supportKindName(SupportKind kind) {
   switch (kind) {
     case SupportKind::None: return "none";
     case SupportKind::Partial: return "partial";

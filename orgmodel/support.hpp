@@ -24,8 +24,8 @@ enum class SupportKind {
   Full,     ///< support >= 1, i.e. has_f
 };
 
-/// "none", "partial", "full".
-[[nodiscard]] const char* toString(SupportKind kind);
+/// "none", "partial", "full" (not named toString: doctest calls an unqualified toString).
+[[nodiscard]] const char* supportKindName(SupportKind kind);
 
 /// Resources of a general agent: the sum over its members of their `has` max cardinalities
 /// (the told classes; subclass-awareness is applied by availability()).
