@@ -18,7 +18,8 @@ namespace redplan::cp {
 /// Great-circle distance (haversine) between two lat/long points in degrees on a sphere of `radius` m.
 [[nodiscard]] double greatCircleDistance(double lat1, double lon1, double lat2, double lon2, double radius);
 /// Legacy metric: both points projected with a spherical Mercator of `radius` that is given the
-/// latitude as longitude and vice versa; the planar distance of the projections.
+/// latitude as longitude and vice versa; the planar distance of the projections. Defined only
+/// for |longitude| < 90 (NaN otherwise; Mission::create rejects such locations).
 [[nodiscard]] double legacySwappedMercatorDistance(double lat1, double lon1, double lat2, double lon2,
                                                    double radius);
 

@@ -506,6 +506,11 @@ void MissionBuilder::computeDistances() {
   if (n > 0 && latlong == (metric == DistanceMetric::Euclidean))
     diags_.error(locs.front().pos, fmt::format("distance metric {} does not apply to {} locations", toString(metric),
                                                latlong ? "latitude/longitude" : "cartesian"));
+  if (metric == DistanceMetric::LegacySwappedMercator)
+    for (const auto& l : locs)
+      if (std::abs(l.longitude) >= 90)  // it is projected as a latitude
+        diags_.error(l.pos, fmt::format("distance metric legacy-swapped-mercator is undefined for location '{}': "
+                                        "its longitude {} is not within (-90, 90)", l.name, l.longitude));
   m_->metric_ = metric;
   if (diags_.hasErrors()) {
     m_->distances_ = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
