@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// postMissionBranching: the branching order of the mission model (see branching.hpp).
+#include "search/branching.hpp"
+
+#include <gecode/minimodel.hh>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+#include "search/branchers/route_brancher.hpp"
+
+namespace redplan::search {
+namespace {
+
+/// Requirement indices sorted by the layer of their start, then end (stable: file order).
+std::vector<int> requirementsInLayerOrder(const cp::ModelInstance& in) {
+  std::vector<int> order(in.requirements.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    const auto& ra = in.requirements[static_cast<std::size_t>(a)];
+    const auto& rb = in.requirements[static_cast<std::size_t>(b)];
+    return std::pair(in.layerOf(ra.from), in.layerOf(ra.to)) < std::pair(in.layerOf(rb.from), in.layerOf(rb.to));
+  });
+  return order;
+}
+
+int layersOf(const cp::MissionModel& m) {
+  const int agents = static_cast<int>(m.instance().agents.size());
+  return agents == 0 ? 0 : m.positions().size() / agents;
+}
+
+/// Positions of the agents with mobility `mobile`, agent-major (what the route brancher reads).
+Gecode::IntVarArgs positionsAgentMajor(const cp::MissionModel& m, bool mobile, int& agents) {
+  const auto& in = m.instance();
+  const int layers = layersOf(m);
+  Gecode::IntVarArgs v;
+  agents = 0;
+  for (std::size_t a = 0; a < in.agents.size(); ++a) {
+    if (in.types[static_cast<std::size_t>(in.agents[a].type)].mobile != mobile) continue;
+    ++agents;
+    for (int k = 0; k < layers; ++k) v << m.position(static_cast<int>(a), k);
+  }
+  return v;
+}
+
+/// Distances in whole metres, row-major.
+std::vector<int> distanceTable(const cp::ModelInstance& in) {
+  std::vector<int> d;
+  for (const auto& row : in.distance)
+    for (double x : row) d.push_back(static_cast<int>(std::min(2e9, std::round(x))));
+  return d;
+}
+
+}  // namespace
+
+void postMissionBranching(cp::MissionModel& model, const SearchOptions& opts, std::uint64_t seed) {
+  using namespace Gecode;
+  const auto& in = model.instance();
+  const int types = static_cast<int>(in.types.size());
+  const int agents = static_cast<int>(in.agents.size());
+  branch(model, model.satisfied(), BOOL_VAR_NONE(), BOOL_VAL_MAX());
+  const auto order = requirementsInLayerOrder(in);
+  Rnd rnd(deriveSeed(seed, 0x434f4d50));  // "COMP"
+  for (int r : order) {
+    IntVarArgs comp;
+    for (int t = 0; t < types; ++t) comp << model.composition(r, t);
+    if (opts.randomTieBreak)
+      branch(model, comp, INT_VAR_NONE(), INT_VAL_RND(rnd));
+    else
+      branch(model, comp, INT_VAR_NONE(), INT_VAL_MIN());
+    BoolVarArgs row;
+    for (int a = 0; a < agents; ++a) row << model.assigned(r, a);
+    branch(model, row, BOOL_VAR_NONE(), BOOL_VAL_MAX());
+  }
+  const int layers = layersOf(model);
+  const std::vector<int> dist = distanceTable(in);
+  const int locations = static_cast<int>(in.locations.size());
+  for (bool mobile : {true, false}) {
+    int n = 0;
+    IntVarArgs pos = positionsAgentMajor(model, mobile, n);
+    if (n > 0) routeBranch(model, pos, n, layers, dist, locations);
+  }
+  branch(model, model.times(), INT_VAR_NONE(), INT_VAL_MIN());
+  branch(model, model.cost(), INT_VAL_MIN());
+}
+
+void missionDecisions(const cp::MissionModel& model, Gecode::IntVarArgs& ints, Gecode::BoolVarArgs& bools) {
+  ints = Gecode::IntVarArgs(model.composition());
+  ints << Gecode::IntVarArgs(model.positions());
+  bools = Gecode::BoolVarArgs(model.satisfied());
+  bools << Gecode::BoolVarArgs(model.assignment());
+}
+
+}  // namespace redplan::search

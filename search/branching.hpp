@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The branching of the mission model, posted by search/ on the root space (the model posts only
+// constraints). Order as documented in cp/model/mission_model.hpp and docs/search.md:
+// satisfaction (allow-partial), compositions and assignments requirement by requirement in layer
+// order, mobile routes then immobile routes with the route brancher (stay, else nearest), times
+// at their earliest, and finally the cost (fixed by then; the last brancher is a safety net so a
+// leaf is always a full assignment).
+#pragma once
+
+#include <gecode/int.hh>
+
+#include <cstdint>
+
+#include "cp/model/mission_model.hpp"
+#include "search/planner_options.hpp"
+
+namespace redplan::search {
+
+/// Post the branchers of `opts` on `model` (call once, on the root, before any engine).
+/// With opts.randomTieBreak the value order of compositions is randomised from `seed`.
+void postMissionBranching(cp::MissionModel& model, const SearchOptions& opts, std::uint64_t seed);
+
+/// The decision variables LNS keeps or frees: compositions and positions (ints), satisfaction
+/// and assignments (bools).
+void missionDecisions(const cp::MissionModel& model, Gecode::IntVarArgs& ints, Gecode::BoolVarArgs& bools);
+
+}  // namespace redplan::search

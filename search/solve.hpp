@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The solve driver: mission + options in, a SolveResult out (status, best plan, proved bound,
+// gap, statistics), and each improving plan handed to an observer on the way. It builds the
+// model instance, posts the branching of the strategy on the root, runs the engine and turns
+// solved spaces into Plans (cp::extractPlan). It never prints and writes no files; app/ and
+// benchmarks/ do that from the observer and the result.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "common/diagnostic.hpp"
+#include "cp/mission/mission.hpp"
+#include "cp/plan/plan.hpp"
+#include "search/engine.hpp"
+#include "search/planner_options.hpp"
+
+namespace redplan::search {
+
+/// Outcome of a run (semantics §4).
+enum class SolveStatus {
+  Optimal,       ///< search space exhausted; the best plan is optimal under the options
+  Feasible,      ///< stopped (limit or DFS) with a plan
+  Infeasible,    ///< proved that no plan exists
+  LimitReached,  ///< stopped without a plan ("unknown")
+  ModelError,    ///< the mission could not be modelled; see SolveResult::diagnostics
+};
+std::string_view toString(SolveStatus s);  ///< "optimal" | "feasible" | "infeasible" | "unknown" | "model-error"
+/// The plan-file status of a solve status (ModelError has none: Unknown).
+cp::PlanStatus toPlanStatus(SolveStatus s);
+
+/// Statistics of a run.
+struct Stats {
+  EngineStats engine;               ///< nodes, fails, restarts, times to first/best
+  double modelSeconds = 0;          ///< building the instance and posting the root
+  double rootBound = 0;             ///< cost lower bound after root propagation (real)
+  int variables = 0;                ///< decision variables (ints + bools)
+  std::string eMaxRule;             ///< how E_max was obtained
+  double eMaxKwh = 0;               ///< the E_max used
+};
+
+/// What a run produced.
+struct SolveResult {
+  SolveStatus status = SolveStatus::LimitReached;  ///< outcome
+  std::optional<cp::Plan> best;   ///< best plan (status, bound, gap and statistics filled in)
+  std::optional<double> bound;    ///< proved lower bound on the cost (real)
+  std::optional<double> gap;      ///< (cost - bound) / max(|cost|, 1e-9), when both are known
+  Stats stats;                    ///< counters
+  Diagnostics diagnostics;        ///< model-building problems (errors only with ModelError)
+};
+
+/// Progress at an improving plan.
+struct Progress {
+  double cost = 0;     ///< the plan's cost
+  double bound = 0;    ///< proved lower bound so far (root bound until the run completes)
+  double gap = 0;      ///< relative gap
+  EngineStats stats;   ///< counters at that moment
+};
+
+/// Receives each improving plan (already extracted, status Feasible) and the progress.
+class SolutionObserver {
+ public:
+  virtual ~SolutionObserver() = default;
+  /// Called on the solving thread, once per improving plan, in order of improvement.
+  virtual void onPlan(const cp::Plan& plan, const Progress& progress) = 0;
+};
+
+/// Solve `mission` under `options`. The mission must outlive the call.
+[[nodiscard]] SolveResult solve(const std::shared_ptr<const cp::Mission>& mission,
+                                const PlannerOptions& options, SolutionObserver* observer = nullptr);
+/// Same for a mission held elsewhere (not owned; must outlive the call).
+[[nodiscard]] SolveResult solve(const cp::Mission& mission, const PlannerOptions& options,
+                                SolutionObserver* observer = nullptr);
+
+/// Relative gap (cost - bound) / max(|cost|, 1e-9), clamped at 0.
+double relativeGap(double cost, double bound);
+
+}  // namespace redplan::search
