@@ -2,6 +2,8 @@
 // Mission loading for plan tools and semantic-option overrides (plan_loading.hpp).
 #include "cp/plan/plan_loading.hpp"
 
+#include <algorithm>
+
 #include "cp/mission/mission_reader.hpp"
 
 namespace redplan::cp {
@@ -12,8 +14,21 @@ MissionResult loadMissionFor(const MissionSource& source, const SemanticOptions&
   lo.catalog = orgmodel::Catalog::fromEnvironment();
   std::vector<std::filesystem::path> dirs(source.omPath.begin(), source.omPath.end());
   lo.catalog.searchPath.insert(lo.catalog.searchPath.begin(), dirs.begin(), dirs.end());
-  lo.mission.metric = options.distance;
-  return loadMission(source.missionFile, lo);
+  // Load with the mission's own metric first: the lat/long metrics do not apply to cartesian
+  // missions (plans made under upstream-compatible options name the legacy metric whatever the
+  // mission), so the requested metric is applied only where it means something.
+  lo.mission.metric = DistanceMetric::Auto;
+  auto result = loadMission(source.missionFile, lo);
+  if (!result.mission || options.distance == DistanceMetric::Auto) return result;
+  const auto& locs = result.mission->locations();
+  const bool latLong = std::any_of(locs.begin(), locs.end(), [](const Location& l) { return l.kind == CoordinateKind::LatLong; });
+  const bool wantsLatLong = options.distance != DistanceMetric::Euclidean;
+  if (latLong != wantsLatLong) return result;
+  auto changed = result.mission->withMetric(options.distance);
+  for (const auto& d : result.diagnostics.items()) {
+    if (d.severity != Severity::Error) changed.diagnostics.add(d);
+  }
+  return changed;
 }
 
 std::optional<SemanticOptions> SemanticOverrides::apply(SemanticOptions o, std::string& error) const {
