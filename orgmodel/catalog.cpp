@@ -21,7 +21,8 @@ std::string withoutHash(const std::string& iri) {
 }
 
 /// The bundled ontologies: next to the executable's source tree if it runs from a build dir,
-/// else the source tree this file was compiled from (CMake passes absolute source paths).
+/// else the source tree this file was compiled from (CMake passes absolute source paths), else
+/// missions/orgmodels/owl under the working directory.
 std::vector<std::filesystem::path> bundledDirs() {
   std::vector<std::filesystem::path> out;
   std::error_code ec;
@@ -40,6 +41,13 @@ std::vector<std::filesystem::path> bundledDirs() {
       for (const auto& d : out) known = known || std::filesystem::equivalent(d, dir, ec);
       if (!known) out.push_back(dir);
     }
+  }
+  // Last resort: run from a source tree (relative to the working directory).
+  const auto local = std::filesystem::absolute("missions/orgmodels/owl", ec).lexically_normal();
+  if (!ec && std::filesystem::is_directory(local, ec)) {
+    bool known = false;
+    for (const auto& d : out) known = known || std::filesystem::equivalent(d, local, ec);
+    if (!known) out.push_back(local);
   }
   return out;
 }

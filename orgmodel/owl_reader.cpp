@@ -73,6 +73,11 @@ bool readOwlDocuments(const std::filesystem::path& file, const Catalog& catalog,
       return false;
     }
     diags.append(local);
+    if (top && out.graph.triples().size() == first) {
+      // raptor accepts any well-formed XML; a file without one statement is no ontology.
+      diags.error({path.string(), 0, 0}, "no RDF statements found: not an RDF/XML or Turtle ontology");
+      return false;
+    }
     out.files.push_back(path);
     if (!viaIri.empty()) out.imports.push_back(viaIri);
     const auto& triples = out.graph.triples();

@@ -166,4 +166,15 @@ S:Rover a owl:NamedIndividual ; S:mass 1.0 .)", d);
     CHECK(e.message.find("no owl:onClass") != std::string::npos);
     CHECK(e.message.find("unqualified#Rover") != std::string::npos);
   }
+
+  TEST_CASE("owl reader: well-formed XML without RDF statements is rejected") {
+    const auto file = test::kMissionsDir / "invalid/orgmodel/not-rdf.owl";
+    auto r = loadOrganizationModel(file.string(), bundledCatalog());
+    CHECK_FALSE(r.model);
+    REQUIRE(r.diagnostics.errorCount() == 1);
+    std::string error;
+    for (const auto& d : r.diagnostics.items())
+      if (d.severity == Severity::Error) error = d.message;
+    CHECK(error.find("no RDF statements") != std::string::npos);
+  }
 }
