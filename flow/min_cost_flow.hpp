@@ -39,7 +39,7 @@ class MinCostFlow {
   /// After an Infeasible run: true for nodes on the source side of a minimum cut.
   [[nodiscard]] bool cutSide(int v) const { return cut_[v] != 0; }
   [[nodiscard]] int nodeCount() const { return n_; }                              ///< nodes
-  [[nodiscard]] int arcCount() const { return static_cast<int>(arcs_.size() / 2); }  ///< arcs
+  [[nodiscard]] int arcCount() const { return static_cast<int>(capacity_.size()); }  ///< arcs (user arcs only)
   [[nodiscard]] int arcFrom(int arc) const { return arcs_[2 * arc + 1].to; }   ///< tail
   [[nodiscard]] int arcTo(int arc) const { return arcs_[2 * arc].to; }         ///< head
   [[nodiscard]] std::int64_t arcCapacity(int arc) const { return capacity_[arc]; }  ///< capacity
