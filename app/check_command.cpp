@@ -79,11 +79,13 @@ void printText(const cp::Instance& inst, std::ostream& out) {
     std::string& list = l.used ? usedNames : unused;
     list += (list.empty() ? "" : ", ") + l.name;
   }
-  out << fmt::format("locations: {} declared, {} used ({}){}\n", m.locations().size(), used.size(), usedNames,
+  out << fmt::format("locations: {} declared, {} used ({}){}\n", m.locations().size(), used.size(),
+                     usedNames.empty() ? "none" : usedNames,
                      unused.empty() ? "" : "; unused: " + unused);
   out << fmt::format("timepoints: {}{}\n", m.timepoints().size(),
                      net.first().valid() ? " (first: " + m.timepoint(net.first()).name + ")" : "");
-  out << fmt::format("requirements: {}\n", m.requirements().size());
+  out << fmt::format("requirements: {}{}\n", m.requirements().size(),
+                     m.requirements().empty() ? " (nothing to plan)" : "");
   for (const auto& r : m.requirements()) {
     std::string merged;
     if (r.fileIds.size() > 1)
