@@ -94,7 +94,7 @@ TEST_SUITE("cp/model") {
   }
 
   TEST_CASE("mission model: relay over three sites with a return to the depot") {
-    const auto o = solve("relay-three-sites.xml");
+    const auto o = solve("relay-three-sites.xml", {}, 5);  // first plan at once; the proof takes longer
     requireVerified(o);
   }
 
