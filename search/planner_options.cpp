@@ -219,7 +219,7 @@ std::vector<OptionSpec> buildTable() {
                               REDPLAN_REF(model.semantics.eMaxKwh), 1e-9, 1e12));
   t.push_back(boolOpt({"model.allow-partial", "allow-partial", "requirements may be left unsatisfied", ""},
                       REDPLAN_REF(model.semantics.allowPartial)));
-  t.push_back(realOpt({"model.min-activity", "min-activity", "minimum duration of every requirement in seconds (upstream: 1800)", ""},
+  t.push_back(realOpt({"model.min-activity", "", "minimum duration of every requirement in seconds (upstream: 1800)", ""},
                       REDPLAN_REF(model.semantics.minActivitySeconds), 0, 1e9));
   t.push_back(boolOpt({"model.templ-compat", "templ-compat", "upstream readings of minCard/maxCard and min/maxDistinct", ""},
                       REDPLAN_REF(model.semantics.templCompat)));

@@ -1,0 +1,262 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `redplan solve MISSION [mission options] [--config FILE] [every option of the table]`:
+// plans a mission. Options come from the one option table (search/planner_options.hpp): each row
+// is a `--<dotted.name>` flag (plus its short alias: --time-limit, --strategy, --threads, --seed,
+// --psi-mobile, --psi-immobile, --energy-max, --allow-partial, --out, --json, ...), applied after
+// the config file (TOML or upstream TemPl XML), so the command line wins. `--weights a,b,e` sets
+// the three cost weights at once.
+// Progress (one line per improving plan) goes to stderr, the summary to stdout, the plan file
+// (with its top-level status) is written atomically after each improvement and at the end.
+// Exit codes: 0 plan found, 1 proved infeasible, 2 bad input, 3 limit reached without a plan.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "app/command_registry.hpp"
+#include "app/mission_options.hpp"
+#include "common/version.hpp"
+#include "cp/mission/mission_reader.hpp"
+#include "cp/plan/plan_json.hpp"
+#include "search/solve.hpp"
+
+namespace redplan::app {
+namespace {
+
+using nlohmann::json;
+
+struct SolveArgs {
+  MissionCliOptions mission;
+  std::string config;
+  std::string weights;
+  bool printOptions = false;
+  std::map<std::string, std::string> values;  // option name -> text given on the command line
+  std::map<std::string, bool> flags;          // Bool options given on the command line
+  std::map<std::string, CLI::Option*> given;  // to ask CLI11 whether a flag was used
+};
+
+/// Names the shared mission options already use; the table's aliases must not collide.
+const std::set<std::string> kMissionOptionNames = {"om", "om-path", "distance-metric", "min-activity"};
+
+void addTableOptions(CLI::App& cmd, SolveArgs& args) {
+  for (const auto& spec : search::optionTable()) {
+    std::string names = "--" + spec.name;
+    if (!spec.alias.empty() && spec.alias != spec.name && !kMissionOptionNames.count(spec.alias))
+      names += ",--" + spec.alias;
+    CLI::Option* opt = nullptr;
+    if (spec.kind == search::OptionKind::Bool) {
+      opt = cmd.add_flag(names, args.flags[spec.name], spec.help);
+    } else {
+      std::string help = spec.help;
+      if (spec.kind == search::OptionKind::Choice)
+        help += " (" + fmt::format("{}", fmt::join(spec.choices, "|")) + ")";
+      opt = cmd.add_option(names, args.values[spec.name], help);
+      opt->default_str(spec.get(search::PlannerOptions{}));
+    }
+    args.given[spec.name] = opt;
+  }
+}
+
+/// Defaults <- config file <- command line; then range checks. False on bad input.
+bool buildOptions(const SolveArgs& args, search::PlannerOptions& o, Diagnostics& diags) {
+  if (!args.config.empty()) search::loadConfigFile(args.config, o, diags);
+  for (const auto& spec : search::optionTable()) {
+    const CLI::Option* opt = args.given.at(spec.name);
+    if (opt->count() == 0) continue;
+    SourcePos pos{"--" + spec.name, 0, 0};
+    if (spec.kind == search::OptionKind::Bool)
+      search::applyOption(o, spec.name, args.flags.at(spec.name) ? "true" : "false", pos, diags);
+    else
+      search::applyOption(o, spec.name, args.values.at(spec.name), pos, diags);
+  }
+  if (!args.weights.empty()) {
+    std::vector<std::string> parts;
+    std::string cur;
+    for (char c : args.weights + ",") {
+      if (c == ',') {
+        parts.push_back(cur);
+        cur.clear();
+      } else {
+        cur += c;
+      }
+    }
+    if (parts.size() != 3) {
+      diags.error({"--weights", 0, 0}, fmt::format("expected alpha,beta,epsilon, got '{}'", args.weights));
+    } else {
+      const char* names[] = {"model.alpha", "model.beta", "model.epsilon"};
+      for (int i = 0; i < 3; ++i) search::applyOption(o, names[i], parts[static_cast<std::size_t>(i)], {"--weights", 0, 0}, diags);
+    }
+  }
+  // The shared mission options feed the semantics so that solver and verifier agree.
+  if (args.mission.minActivity > 0) o.model.semantics.minActivitySeconds = args.mission.minActivity;
+  if (args.mission.metric != "auto") {
+    if (auto m = cp::parseDistanceMetric(args.mission.metric)) o.model.semantics.distance = *m;
+  }
+  search::checkOptions(o, diags, args.config);
+  return !diags.hasErrors();
+}
+
+std::string gapText(double gap) { return fmt::format("{:.2f}%", 100.0 * gap); }
+
+/// Progress lines and the plan file after each improvement.
+class CliObserver : public search::SolutionObserver {
+ public:
+  CliObserver(const search::PlannerOptions& o) : options_(o) {}
+  void onPlan(const cp::Plan& plan, const search::Progress& p) override {
+    ++count_;
+    if (options_.output.progress)
+      std::cerr << fmt::format("[{:8.2f}s] plan {}: cost {:.6f} bound {:.6f} gap {} nodes {} fails {} restarts {}\n",
+                               p.stats.elapsedSeconds, count_, p.cost, p.bound, gapText(p.gap), p.stats.nodes,
+                               p.stats.fails, p.stats.restarts);
+    if (!options_.output.planFile.empty()) {
+      Diagnostics d;
+      if (!cp::writePlanFile(options_.output.planFile, plan, d)) std::cerr << d.format();
+    }
+  }
+
+ private:
+  const search::PlannerOptions& options_;
+  int count_ = 0;
+};
+
+void printSummary(const search::SolveResult& r, const search::PlannerOptions& o, std::ostream& out) {
+  out << fmt::format("status: {}\n", search::toString(r.status));
+  if (r.best) {
+    const auto& c = r.best->cost;
+    out << fmt::format("cost: {:.6f} (SAT {:.4f}, SAF {:.6f}, E {:.3f} kWh, E_max {:.3f} kWh)\n", c.cost, c.sat,
+                       c.saf, c.energyKwh, c.eMaxKwh);
+  }
+  if (r.bound) out << fmt::format("bound: {:.6f}\n", *r.bound);
+  if (r.gap) out << fmt::format("gap: {}\n", gapText(*r.gap));
+  const auto& e = r.stats.engine;
+  out << fmt::format("search: {} strategy, seed {}, {} thread(s); nodes {} fails {} restarts {} solutions {}\n",
+                     search::toString(o.search.strategy), o.seed, o.search.threads, e.nodes, e.fails, e.restarts,
+                     e.solutions);
+  out << fmt::format("time: model {:.2f}s, first plan {}, best plan {}, total {:.2f}s\n", r.stats.modelSeconds,
+                     e.timeToFirstSeconds < 0 ? std::string("-") : fmt::format("{:.2f}s", e.timeToFirstSeconds),
+                     e.timeToBestSeconds < 0 ? std::string("-") : fmt::format("{:.2f}s", e.timeToBestSeconds),
+                     e.elapsedSeconds);
+  out << fmt::format("E_max: {:.3f} kWh ({})\n", r.stats.eMaxKwh, r.stats.eMaxRule);
+  if (!r.best) return;
+  const auto& p = *r.best;
+  out << "timepoints:";
+  for (const auto& t : p.times) out << fmt::format(" {}={:.0f}s", t.name, t.time);
+  out << "\nrequirements:\n";
+  for (const auto& q : p.requirements)
+    out << fmt::format("  r{} {} [{}, {}]{}: {} (R = {:.4f})\n", q.id, q.location, q.from, q.to,
+                       q.satisfied ? "" : " UNSATISFIED", fmt::join(q.agents, ", "), q.reliability);
+  out << "routes:\n";
+  for (const auto& a : p.agents) {
+    out << "  " << a.agent << ":";
+    for (const auto& s : a.stays)
+      out << fmt::format(" {}@[{:.0f},{}]", s.location, s.arrival,
+                         s.departure ? fmt::format("{:.0f}", *s.departure) : std::string("end"));
+    out << "\n";
+  }
+  if (!p.legs.empty()) {
+    out << "legs:\n";
+    for (const auto& l : p.legs)
+      out << fmt::format("  {} -> {} [{:.0f}, {:.0f}] carriers {}{}\n", l.from, l.to, l.departure, l.arrival,
+                         fmt::join(l.carriers, ","),
+                         l.carried.empty() ? std::string() : fmt::format(" carrying {}", fmt::join(l.carried, ",")));
+  }
+}
+
+json summaryJson(const search::SolveResult& r, const search::PlannerOptions& o) {
+  json j;
+  j["status"] = search::toString(r.status);
+  j["bound"] = r.bound ? json(*r.bound) : json(nullptr);
+  j["gap"] = r.gap ? json(*r.gap) : json(nullptr);
+  const auto& e = r.stats.engine;
+  j["search"] = {{"strategy", search::toString(o.search.strategy)}, {"seed", o.seed}, {"threads", o.search.threads},
+                 {"nodes", e.nodes}, {"fails", e.fails}, {"restarts", e.restarts}, {"solutions", e.solutions},
+                 {"time_to_first", e.timeToFirstSeconds < 0 ? json(nullptr) : json(e.timeToFirstSeconds)},
+                 {"time_to_best", e.timeToBestSeconds < 0 ? json(nullptr) : json(e.timeToBestSeconds)},
+                 {"elapsed", e.elapsedSeconds}, {"model_seconds", r.stats.modelSeconds}};
+  j["e_max"] = {{"kwh", r.stats.eMaxKwh}, {"rule", r.stats.eMaxRule}};
+  j["plan"] = r.best ? json::parse(cp::planToJson(*r.best)) : json(nullptr);
+  return j;
+}
+
+/// The plan file of a run without a plan: status, options and bound only.
+cp::Plan emptyPlan(const search::SolveResult& r, const search::PlannerOptions& o, const std::string& missionFile) {
+  cp::Plan p;
+  p.generator = std::string("redplan ") + versionString();
+  p.missionFile = missionFile;
+  p.options = o.model.semantics;
+  p.status = search::toPlanStatus(r.status);
+  p.cost.bound = r.bound;
+  p.statistics.nodes = r.stats.engine.nodes;
+  p.statistics.fails = r.stats.engine.fails;
+  p.statistics.restarts = r.stats.engine.restarts;
+  p.statistics.timeSeconds = r.stats.engine.elapsedSeconds;
+  return p;
+}
+
+ExitCode runSolve(const SolveArgs& args) {
+  search::PlannerOptions o;
+  Diagnostics diags;
+  if (!buildOptions(args, o, diags)) {
+    std::cerr << diags.format();
+    return ExitCode::BadInput;
+  }
+  std::cerr << diags.format();  // warnings (e.g. TemPl keys without meaning)
+  if (args.printOptions) std::cout << search::printOptions(o) << "\n";
+
+  Diagnostics loadDiags;
+  auto load = toLoadOptions(args.mission, loadDiags);
+  if (!load) {
+    std::cerr << loadDiags.format();
+    return ExitCode::BadInput;
+  }
+  if (args.mission.metric == "auto") load->mission.metric = o.model.semantics.distance;
+  auto loaded = cp::loadMission(args.mission.mission, *load);
+  std::cerr << loaded.diagnostics.format();
+  if (!loaded.mission) return ExitCode::BadInput;
+  if (o.search.threads > 1)
+    std::cerr << "note: parallel search (--threads > 1) is not reproducible from the seed\n";
+
+  CliObserver observer(o);
+  auto result = search::solve(loaded.mission, o, &observer);
+  if (result.status == search::SolveStatus::ModelError) {
+    std::cerr << result.diagnostics.format();
+    return ExitCode::BadInput;
+  }
+  if (o.output.progress)
+    std::cerr << fmt::format("E_max = {:.3f} kWh ({})\n", result.stats.eMaxKwh, result.stats.eMaxRule);
+  if (!o.output.planFile.empty()) {
+    Diagnostics d;
+    const cp::Plan plan = result.best ? *result.best : emptyPlan(result, o, args.mission.mission);
+    if (!cp::writePlanFile(o.output.planFile, plan, d)) std::cerr << d.format();
+  }
+  if (o.output.json)
+    std::cout << summaryJson(result, o).dump(2) << "\n";
+  else
+    printSummary(result, o, std::cout);
+  switch (result.status) {
+    case search::SolveStatus::Optimal:
+    case search::SolveStatus::Feasible: return ExitCode::Ok;
+    case search::SolveStatus::Infeasible: return ExitCode::NegativeResult;
+    case search::SolveStatus::LimitReached: return ExitCode::LimitNoPlan;
+    case search::SolveStatus::ModelError: return ExitCode::BadInput;
+  }
+  return ExitCode::InternalError;
+}
+
+const CommandRegistration kRegistration(30, [](CLI::App& root, ExitCode& code) {
+  auto args = std::make_shared<SolveArgs>();
+  auto* cmd = root.add_subcommand("solve", "plan a mission: best plan, proved bound and gap (exit 0 plan, 1 infeasible, "
+                                           "2 bad input, 3 limit without plan)");
+  addMissionOptions(*cmd, args->mission);
+  cmd->add_option("--config", args->config, "options file: TOML (see --print-options) or an upstream TemPl configuration XML");
+  cmd->add_option("--weights", args->weights, "cost weights alpha,beta,epsilon (default 1,-100,-10)");
+  cmd->add_flag("--print-options", args->printOptions, "print the effective options (TOML) on stdout before solving");
+  addTableOptions(*cmd, *args);
+  cmd->callback([args, &code] { code = runSolve(*args); });
+});
+
+}  // namespace
+}  // namespace redplan::app
