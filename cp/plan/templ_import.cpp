@@ -355,6 +355,12 @@ std::optional<Plan> importTemplSolution(const Mission& m, const TemplSolution& s
         if (auto it = agentOf.find(role); it != agentOf.end()) required.insert(it->second);
       }
     }
+    // upstream's "required" tag may merge or omit roles; use it only if it meets every minimum
+    std::vector<std::uint32_t> requiredCount(m.pool().size(), 0);
+    for (auto a : required) ++requiredCount[m.agent(a).type.index()];
+    for (std::size_t t = 0; t < m.pool().size(); ++t) {
+      if (requiredCount[t] < r.minCount[t]) required.clear();
+    }
     RequirementAssignment ra;
     ra.id = *std::min_element(r.fileIds.begin(), r.fileIds.end());
     ra.location = loc;

@@ -1,0 +1,266 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The analyser's report (text, markdown, JSON) and the DOT export (analysis.hpp).
+#include "cp/plan/analysis.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "cp/plan/plan_index.hpp"
+#include "cp/plan/scoring.hpp"
+#include "orgmodel/reconfiguration.hpp"
+
+namespace redplan::cp {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
+  return out.empty() ? "-" : out;
+}
+
+std::string t(double x) { return fmt::format("{:g}", x); }
+
+/// A reconfiguration: a group that leaves together after arriving separately.
+struct Reconfiguration {
+  std::string location;
+  double departure = 0.0;
+  std::size_t coalitions = 0;
+  std::vector<std::string> group;
+  double rho = 0.0;
+};
+
+std::vector<Reconfiguration> reconfigurations(const Plan& plan, const SemanticOptions& options) {
+  const auto params = options.rho == RhoVariant::Paper ? orgmodel::ReconfigurationParams::paper()
+                                                       : orgmodel::ReconfigurationParams::upstream();
+  std::vector<Reconfiguration> out;
+  for (const auto& leg : plan.legs) {
+    std::map<std::string, orgmodel::Coalition> byArrival;
+    orgmodel::Coalition group;
+    for (const auto* members : {&leg.carriers, &leg.carried}) {
+      for (const auto& n : *members) {
+        const auto* route = plan.routeOf(n);
+        if (route == nullptr) continue;
+        for (std::size_t k = 0; k < route->stays.size(); ++k) {
+          const auto& s = route->stays[k];
+          if (s.location != leg.from || !s.departure || std::fabs(*s.departure - leg.departure) > 1e-6) continue;
+          const std::string key = k == 0 ? "start:" + n : fmt::format("{}@{:.6f}", route->stays[k - 1].location, s.arrival);
+          byArrival[key].insert(n);
+          group.insert(n);
+          break;
+        }
+      }
+    }
+    if (byArrival.size() < 2) continue;
+    orgmodel::CoalitionStructure cs;
+    for (auto& [k, c] : byArrival) cs.push_back(c);
+    out.push_back({leg.from, leg.departure, cs.size(), {group.begin(), group.end()},
+                   orgmodel::formationTime(group, cs, params).value});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<AnalysisFormat> parseAnalysisFormat(std::string_view s) {
+  if (s == "text") return AnalysisFormat::Text;
+  if (s == "markdown" || s == "md") return AnalysisFormat::Markdown;
+  if (s == "json") return AnalysisFormat::Json;
+  if (s == "dot") return AnalysisFormat::Dot;
+  return std::nullopt;
+}
+
+std::string analysePlan(const Mission& m, const Plan& plan, const SemanticOptions& o, AnalysisFormat format) {
+  if (format == AnalysisFormat::Dot) return planToDot(m, plan);
+  const auto report = verifyPlan(m, plan, o);
+  const auto& s = report.score;
+  const PlanIndex index(m, plan);
+  const auto reconf = reconfigurations(plan, o);
+  const double eTerm = s.eMaxKwh > 0 ? o.alpha * s.energyKwh / s.eMaxKwh : 0.0;
+  if (format == AnalysisFormat::Json) {
+    Json j;
+    j["mission"] = m.sourceFile();
+    j["status"] = std::string(toString(plan.status));
+    j["valid"] = report.valid();
+    j["efficacy"] = s.sat;
+    j["safety"] = s.saf;
+    j["energy_kwh"] = s.energyKwh;
+    j["e_max_kwh"] = s.eMaxKwh;
+    j["e_max_derived"] = s.eMaxDerived;
+    j["cost"] = s.cost;
+    j["cost_terms"] = Json{{"energy", eTerm}, {"efficacy", o.beta * s.sat}, {"safety", o.epsilon * s.saf}};
+    j["horizon_s"] = s.horizonSeconds;
+    Json reqs = Json::array();
+    for (const auto& rs : s.requirements) {
+      const auto& r = m.requirement(rs.requirement);
+      const auto* ra = index.assignment(r.id);
+      reqs.push_back(Json{{"requirement", describeRequirement(m, r)},
+                          {"satisfied", rs.satisfied},
+                          {"agents", ra ? ra->agents : std::vector<std::string>{}},
+                          {"reliability", rs.satisfied ? Json(rs.reliability) : Json(nullptr)}});
+    }
+    j["requirements"] = reqs;
+    Json agents = Json::array();
+    for (const auto& route : plan.agents) {
+      Json stays = Json::array();
+      for (const auto& st : route.stays) {
+        stays.push_back(Json{{"location", st.location}, {"arrival", st.arrival},
+                             {"departure", st.departure ? Json(*st.departure) : Json(nullptr)}});
+      }
+      double e = 0.0;
+      for (const auto& ae : s.agents) {
+        if (ae.agent == route.agent) e = ae.energyKwh;
+      }
+      agents.push_back(Json{{"agent", route.agent}, {"energy_kwh", e}, {"route", stays}});
+    }
+    j["agents"] = agents;
+    Json legs = Json::array();
+    for (const auto& l : plan.legs) {
+      legs.push_back(Json{{"from", l.from}, {"to", l.to}, {"departure", l.departure}, {"arrival", l.arrival},
+                          {"carriers", l.carriers}, {"cargo", l.carried}});
+    }
+    j["legs"] = legs;
+    Json rc = Json::array();
+    for (const auto& r : reconf) {
+      rc.push_back(Json{{"location", r.location}, {"departure", r.departure}, {"coalitions", r.coalitions},
+                        {"group", r.group}, {"rho_s", r.rho}});
+    }
+    j["reconfigurations"] = rc;
+    Json v = Json::array();
+    for (const auto& x : report.violations) v.push_back(Json{{"kind", std::string(toString(x.kind))}, {"message", x.message}});
+    j["violations"] = v;
+    return j.dump(2) + "\n";
+  }
+  const bool md = format == AnalysisFormat::Markdown;
+  std::ostringstream os;
+  auto heading = [&](const std::string& h) { os << (md ? "\n## " + h + "\n\n" : "\n" + h + "\n"); };
+  os << (md ? "# " : "") << fmt::format("Plan for {} ({})\n", m.name().empty() ? m.sourceFile() : m.name(), toString(plan.status));
+  if (md) os << "\n";
+  os << fmt::format("{}verification: {} ({} violations)\n", md ? "- " : "", report.valid() ? "valid" : "INVALID",
+                    report.violations.size());
+  os << fmt::format("{}options: min-activity {} s, rho {}, templ-compat {}, allow-partial {}, leg policy {}\n", md ? "- " : "",
+                    t(o.minActivitySeconds), toString(o.rho), o.templCompat, o.allowPartial, toString(o.legPolicy));
+  heading("Cost");
+  if (md) {
+    os << "| term | value | weighted |\n|---|---|---|\n";
+    os << fmt::format("| E / E_max | {:.6g} kWh / {:.6g} kWh ({}) | {:.6g} |\n", s.energyKwh, s.eMaxKwh,
+                      s.eMaxDerived ? "derived" : "given", eTerm);
+    os << fmt::format("| SAT (efficacy) | {:.6g} | {:.6g} |\n| SAF (safety) | {:.6g} | {:.6g} |\n| **cost** | | **{:.6g}** |\n",
+                      s.sat, o.beta * s.sat, s.saf, o.epsilon * s.saf, s.cost);
+  } else {
+    os << fmt::format("  E    {:.6g} kWh / E_max {:.6g} kWh ({}) x alpha {:g} = {:.6g}\n", s.energyKwh, s.eMaxKwh,
+                      s.eMaxDerived ? "derived" : "given", o.alpha, eTerm);
+    os << fmt::format("  SAT  {:.6g} x beta {:g} = {:.6g}\n  SAF  {:.6g} x epsilon {:g} = {:.6g}\n  cost {:.6g}\n", s.sat,
+                      o.beta, o.beta * s.sat, s.saf, o.epsilon, o.epsilon * s.saf, s.cost);
+  }
+  os << fmt::format("{}horizon {} s\n", md ? "\n" : "  ", t(s.horizonSeconds));
+  heading("Requirements");
+  if (md) os << "| requirement | agents | reliability | satisfied |\n|---|---|---|---|\n";
+  for (const auto& rs : s.requirements) {
+    const auto& r = m.requirement(rs.requirement);
+    const auto* ra = index.assignment(r.id);
+    const std::string agents = ra ? joined(ra->agents) : "-";
+    const std::string rel = rs.satisfied ? fmt::format("{:.6g}", rs.reliability) : "-";
+    if (md) {
+      os << fmt::format("| {} | {} | {} | {} |\n", describeRequirement(m, r), agents, rel, rs.satisfied ? "yes" : "no");
+    } else {
+      os << fmt::format("  {}: {}; R = {}{}\n", describeRequirement(m, r), agents, rel, rs.satisfied ? "" : " (unsatisfied)");
+    }
+  }
+  heading("Agents (route timeline, energy)");
+  for (const auto& route : plan.agents) {
+    std::string line;
+    for (const auto& st : route.stays) {
+      line += (line.empty() ? "" : " -> ") +
+              fmt::format("{} [{}, {}]", st.location, t(st.arrival), st.departure ? t(*st.departure) : std::string("end"));
+    }
+    double e = 0.0;
+    for (const auto& ae : s.agents) {
+      if (ae.agent == route.agent) e = ae.energyKwh;
+    }
+    os << fmt::format("{}{}: {}; E {:.6g} kWh\n", md ? "- " : "  ", route.agent, line, e);
+  }
+  heading("Legs");
+  if (md) os << "| from | to | departure | arrival | carriers | cargo |\n|---|---|---|---|---|---|\n";
+  for (const auto& l : plan.legs) {
+    if (md) {
+      os << fmt::format("| {} | {} | {} | {} | {} | {} |\n", l.from, l.to, t(l.departure), t(l.arrival), joined(l.carriers),
+                        joined(l.carried));
+    } else {
+      os << fmt::format("  {} -> {} [{}, {}] carriers {}; cargo {}\n", l.from, l.to, t(l.departure), t(l.arrival),
+                        joined(l.carriers), joined(l.carried));
+    }
+  }
+  heading("Reconfigurations");
+  if (reconf.empty()) os << (md ? "none\n" : "  none\n");
+  for (const auto& r : reconf) {
+    os << fmt::format("{}{} before {} s: {} from {} coalitions, rho {} s\n", md ? "- " : "  ", r.location, t(r.departure),
+                      joined(r.group), r.coalitions, t(r.rho));
+  }
+  if (!report.valid()) {
+    heading("Violations");
+    for (const auto& v : report.violations) os << (md ? "- " : "  ") << v.message << "\n";
+  }
+  return os.str();
+}
+
+std::string planToDot(const Mission& m, const Plan& plan) {
+  std::ostringstream os;
+  os << "// space-time graph of a redplan plan: x = location, y = time; one node per stay, one edge per leg\n";
+  os << "digraph plan {\n  rankdir=TB;\n  node [shape=box, fontsize=10];\n";
+  std::map<std::string, std::vector<std::string>> byLocation;
+  std::map<std::tuple<std::string, std::string, double>, std::string> stayNode;  // (agent, location, arrival)
+  int n = 0;
+  for (const auto& route : plan.agents) {
+    for (const auto& st : route.stays) {
+      const std::string id = fmt::format("s{}", n++);
+      stayNode[{route.agent, st.location, st.arrival}] = id;
+      byLocation[st.location].push_back(fmt::format(
+          "    {} [label=\"{}\\n{} .. {}\"];", id, route.agent, t(st.arrival), st.departure ? t(*st.departure) : "end"));
+    }
+  }
+  int c = 0;
+  for (const auto& [loc, nodes] : byLocation) {
+    os << fmt::format("  subgraph cluster_{} {{\n    label=\"{}\";\n", c++, loc);
+    for (const auto& line : nodes) os << line << "\n";
+    os << "  }\n";
+  }
+  for (const auto& leg : plan.legs) {
+    for (const auto* members : {&leg.carriers, &leg.carried}) {
+      for (const auto& a : *members) {
+        const auto* route = plan.routeOf(a);
+        if (route == nullptr) continue;
+        std::string from, to;
+        for (std::size_t k = 0; k + 1 < route->stays.size(); ++k) {
+          const auto& s = route->stays[k];
+          if (s.location == leg.from && s.departure && std::fabs(*s.departure - leg.departure) < 1e-6) {
+            from = stayNode[{a, s.location, s.arrival}];
+            to = stayNode[{a, route->stays[k + 1].location, route->stays[k + 1].arrival}];
+          }
+        }
+        if (from.empty()) continue;
+        const bool carrier = members == &leg.carriers;
+        os << fmt::format("  {} -> {} [label=\"{} {}..{}\"{}];\n", from, to, carrier ? "drives" : "carried", t(leg.departure),
+                          t(leg.arrival), carrier ? "" : ", style=dashed");
+      }
+    }
+  }
+  os << "  // timepoints\n  node [shape=plaintext];\n";
+  std::vector<TimepointTime> times = plan.times;
+  std::sort(times.begin(), times.end(), [](auto& a, auto& b) { return a.time < b.time; });
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    os << fmt::format("  tp{} [label=\"{} = {} s\"];\n", i, times[i].name, t(times[i].time));
+    if (i > 0) os << fmt::format("  tp{} -> tp{} [style=invis];\n", i - 1, i);
+  }
+  (void)m;
+  os << "}\n";
+  return os.str();
+}
+
+}  // namespace redplan::cp
