@@ -221,44 +221,43 @@ std::optional<Plan> importTemplSolution(const Mission& m, const TemplSolution& s
   }
   if (diags.hasErrors()) return std::nullopt;
 
-  // Per agent: the chain of tuples along its edges, and its movements (location changes).
-  std::map<AgentId, std::vector<std::size_t>> chain;
-  for (const auto& [role, agent] : agentOf) {
-    std::map<std::size_t, std::size_t> next;
-    std::set<std::size_t> hasIn;
-    for (const auto& e : sol.edges) {
-      if (std::find(e.assigned.begin(), e.assigned.end(), role) == e.assigned.end()) continue;
-      next[e.source] = e.target;
-      hasIn.insert(e.target);
-    }
-    std::optional<std::size_t> start;
-    for (const auto& [s, t] : next) {
-      if (!hasIn.count(s)) start = s;
-    }
-    auto& c = chain[agent];
-    if (!start) continue;  // never moves or waits on an edge: it stays at its start location
-    for (std::size_t cur = *start, guard = 0; guard <= sol.tuples.size(); ++guard) {
-      c.push_back(cur);
-      auto it = next.find(cur);
-      if (it == next.end()) break;
-      cur = it->second;
+  // Per agent: its moving edges (location changes) in timepoint order. Upstream tags waiting
+  // edges of immobile roles only and may place a flawed role at two tuples at once, so routes are
+  // built from the moving edges alone, starting at the agent's start location.
+  std::vector<LowerBound> orderBounds;
+  for (const auto& r : m.temporalRelations()) {
+    if (r.kind == TemporalRelationKind::Less) orderBounds.push_back({r.lhs.index(), r.rhs.index(), 1.0});
+    if (r.kind == TemporalRelationKind::LessOrEqual) orderBounds.push_back({r.lhs.index(), r.rhs.index(), 0.0});
+    if (r.kind == TemporalRelationKind::Greater) orderBounds.push_back({r.rhs.index(), r.lhs.index(), 1.0});
+    if (r.kind == TemporalRelationKind::GreaterOrEqual) orderBounds.push_back({r.rhs.index(), r.lhs.index(), 0.0});
+  }
+  bool orderOk = true;
+  const auto rank = earliestTimes(m.timepoints().size(), orderBounds, orderOk);
+  std::map<AgentId, std::vector<std::size_t>> chain;  // per agent: edge indices, each a movement
+  for (std::size_t i = 0; i < sol.edges.size(); ++i) {
+    const auto& e = sol.edges[i];
+    if (tupleLoc[e.source] == tupleLoc[e.target]) continue;
+    for (const auto& role : e.assigned) {
+      if (auto it = agentOf.find(role); it != agentOf.end()) chain[it->second].push_back(i);
     }
   }
-  // Legs = edges between different locations, grouped by (source tuple, target tuple).
+  for (auto& [agent, edges] : chain) {
+    std::stable_sort(edges.begin(), edges.end(), [&](std::size_t a, std::size_t b) {
+      return rank[tupleTime[sol.edges[a].source].index()] < rank[tupleTime[sol.edges[b].source].index()];
+    });
+  }
+  // Legs = moving edges, identified by (source tuple, target tuple).
   std::map<std::pair<std::size_t, std::size_t>, std::vector<AgentId>> legMembers;
-  for (const auto& [agent, c] : chain) {
-    for (std::size_t k = 0; k + 1 < c.size(); ++k) {
-      if (tupleLoc[c[k]] != tupleLoc[c[k + 1]]) legMembers[{c[k], c[k + 1]}].push_back(agent);
-    }
+  for (const auto& [agent, edges] : chain) {
+    for (auto i : edges) legMembers[{sol.edges[i].source, sol.edges[i].target}].push_back(agent);
   }
   // Reconfiguration per leg: members grouped by the leg they arrived on (start: each alone).
   const auto params = options.rho == RhoVariant::Paper ? orgmodel::ReconfigurationParams::paper()
                                                        : orgmodel::ReconfigurationParams::upstream();
   auto arrivalLegOf = [&](AgentId a, std::size_t tuple) -> std::optional<std::pair<std::size_t, std::size_t>> {
-    const auto& c = chain[a];
-    auto it = std::find(c.begin(), c.end(), tuple);
-    for (; it != c.begin(); --it) {
-      if (tupleLoc[*(it - 1)] != tupleLoc[*it]) return std::make_pair(*(it - 1), *it);
+    const auto& edges = chain[a];
+    for (std::size_t k = 1; k < edges.size(); ++k) {
+      if (sol.edges[edges[k]].source == tuple) return std::make_pair(sol.edges[edges[k - 1]].source, sol.edges[edges[k - 1]].target);
     }
     return std::nullopt;
   };
@@ -335,12 +334,11 @@ std::optional<Plan> importTemplSolution(const Mission& m, const TemplSolution& s
     if (!agent.available()) continue;
     AgentRoute route{agent.name, m.poolEntry(agent.type).type, {}};
     route.stays.push_back({m.location(agent.start).name, 0.0, std::nullopt});
-    const auto& c = chain[agent.id];
-    for (std::size_t k = 0; k + 1 < c.size(); ++k) {
-      if (tupleLoc[c[k]] == tupleLoc[c[k + 1]]) continue;
-      const auto [dep, arr] = legTimes[{c[k], c[k + 1]}];
+    for (auto i : chain[agent.id]) {
+      const auto& e = sol.edges[i];
+      const auto [dep, arr] = legTimes[{e.source, e.target}];
       route.stays.back().departure = dep;
-      route.stays.push_back({m.location(tupleLoc[c[k + 1]]).name, arr, std::nullopt});
+      route.stays.push_back({m.location(tupleLoc[e.target]).name, arr, std::nullopt});
     }
     plan.agents.push_back(std::move(route));
   }
