@@ -255,6 +255,10 @@ class GlpkLpSolver final : public LpSolver {
     glp_init_smcp(&parm);
     parm.msg_lev = GLP_MSG_OFF;
     parm.presolve = GLP_OFF;  // keep the basis: warm start on the next call
+    // Flow LPs start all-slack and primal infeasible but dual feasible (costs >= 0): the dual
+    // simplex (falling back to the primal) from a crash basis was 2-3x faster on bench_flow.
+    parm.meth = GLP_DUALP;
+    if (!crashed_) { glp_adv_basis(prob_, 0); crashed_ = true; }
     parm.tm_lim = timeLimitMs(limits);
     if (limits.iterationLimit > 0) parm.it_lim = limits.iterationLimit;
     const int before = glp_get_it_cnt(prob_);
@@ -263,7 +267,19 @@ class GlpkLpSolver final : public LpSolver {
       glp_adv_basis(prob_, 0);  // the warm basis went bad: restart from a fresh one
       rc = glp_simplex(prob_, &parm);
     }
+    FlowStatus st = simplexStatus(rc);
+    if (st == FlowStatus::NumericalFailure && rc != GLP_EITLIM && rc != GLP_ETMLIM) {
+      // The dual simplex cannot classify every outcome (e.g. primal unboundedness from a dual
+      // infeasible start); the primal simplex, continuing from the current basis, can.
+      parm.meth = GLP_PRIMAL;
+      rc = glp_simplex(prob_, &parm);
+      st = simplexStatus(rc);
+    }
     iterations_ += glp_get_it_cnt(prob_) - before;
+    return st;
+  }
+
+  FlowStatus simplexStatus(int rc) const {
     if (rc != 0) return FlowStatus::NumericalFailure;  // limits, EFAIL, persistent basis trouble
     switch (glp_get_status(prob_)) {
       case GLP_OPT: return FlowStatus::Optimal;
@@ -314,6 +330,7 @@ class GlpkLpSolver final : public LpSolver {
   std::vector<Row> rows_;
   SolveMode lastMode_ = SolveMode::Relaxation;
   int iterations_ = 0;
+  bool crashed_ = false;  // the first solve starts from glp_adv_basis, later ones warm
 };
 
 }  // namespace

@@ -19,6 +19,7 @@ Formulation writeFormulation(const Network& n, const std::vector<CommodityScope>
   for (int k = 0; k < n.commodityCount(); ++k) {
     const CommodityScope& s = scopes[static_cast<std::size_t>(k)];
     if (s.trivial || !s.routable) continue;
+    if (options.commodityMask && !(*options.commodityMask)[static_cast<std::size_t>(k)]) continue;
     const Commodity& c = n.commodity(CommodityId(k));
     std::vector<NodeId> nodes;
     for (int e = 0; e < n.arcCount(); ++e) {
@@ -47,8 +48,10 @@ Formulation writeFormulation(const Network& n, const std::vector<CommodityScope>
     }
   }
 
-  for (const CapacityConstraint& cc :
-       bindingCapacityConstraints(n, scopes, options.capacitiesInRowsOnly)) {
+  const std::vector<CapacityConstraint> all =
+      options.constraints ? std::vector<CapacityConstraint>{}
+                          : bindingCapacityConstraints(n, scopes, options.capacitiesInRowsOnly);
+  for (const CapacityConstraint& cc : options.constraints ? *options.constraints : all) {
     cols.clear();
     coefs.clear();
     for (std::size_t i = 0; i < cc.commodities.size(); ++i) {

@@ -23,6 +23,10 @@ struct FormulationOptions {
   bool integral = true;          ///< integral x
   bool capacitiesInRowsOnly = false;  ///< explanation variant: bound(k,e) = units
   bool elastic = false;          ///< add slacks and minimise their sum (objective costs dropped)
+  /// Row generation: only these commodities (nullptr: all) ...
+  const std::vector<char>* commodityMask = nullptr;
+  /// ... and only these capacity constraints (nullptr: every binding one).
+  const std::vector<CapacityConstraint>* constraints = nullptr;
 };
 
 /// A capacity row with its constraint and (elastic) slack.

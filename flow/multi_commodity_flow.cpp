@@ -80,24 +80,20 @@ bool hasSecondaryCosts(const Network& n) {
   return false;
 }
 
-FlowResult viaLp(const Network& n, const std::vector<CommodityScope>& scopes,
-                 const FlowOptions& options) {
-  FlowResult r;
-  r.method = options.integral ? FlowMethod::Mip : FlowMethod::LpRelaxation;
+// Solves the formulation written by `fo` (lexicographically when secondary costs exist) and
+// writes the flows of the commodities it contains into r.flows. Returns the status.
+FlowStatus solveFormulation(const Network& n, const std::vector<CommodityScope>& scopes,
+                            const detail::FormulationOptions& fo, const FlowOptions& options,
+                            FlowResult& r) {
   const SolveMode mode = options.integral ? SolveMode::Integral : SolveMode::Relaxation;
   auto lp = makeGlpkLpSolver();
-  const detail::Formulation f = detail::writeFormulation(n, scopes, {options.integral, false, false}, *lp);
+  const detail::Formulation f = detail::writeFormulation(n, scopes, fo, *lp);
   r.lpRows = lp->rowCount();
   r.lpColumns = lp->columnCount();
   ++r.backendSolves;
-  r.status = lp->solve(mode, options.limits);
-  if (r.status == FlowStatus::Infeasible && options.explain) {
-    r.explanation = detail::explainInfeasibility(n, scopes, options, r.backendSolves);
-    return r;
-  }
-  if (r.status != FlowStatus::Optimal) return r;
+  const FlowStatus status = lp->solve(mode, options.limits);
+  if (status != FlowStatus::Optimal) return status;
   auto readFlows = [&] {
-    r.flows.assign(static_cast<std::size_t>(n.commodityCount()) * static_cast<std::size_t>(n.arcCount()), 0.0);
     for (std::size_t i = 0; i < f.column.size(); ++i)
       if (f.column[i].valid()) {
         const double x = lp->primal(f.column[i]);
@@ -123,6 +119,65 @@ FlowResult viaLp(const Network& n, const std::vector<CommodityScope>& scopes,
     // for the primary objective, only the tie-break is lost.
     if (lp->solve(mode, options.limits) == FlowStatus::Optimal) readFlows();
   }
+  return FlowStatus::Optimal;
+}
+
+// Load of a capacity constraint under the flows in r.
+double loadOf(const Network& n, const detail::CapacityConstraint& cc, const FlowResult& r) {
+  double load = 0.0;
+  for (std::size_t i = 0; i < cc.commodities.size(); ++i)
+    load += static_cast<double>(cc.coefs[i]) * r.flow(n, cc.commodities[i], cc.ref.arc);
+  return load;
+}
+
+// The LP relaxation over the full formulation.
+FlowResult viaLp(const Network& n, const std::vector<CommodityScope>& scopes,
+                 const FlowOptions& options) {
+  FlowResult r;
+  r.method = FlowMethod::LpRelaxation;
+  r.flows.assign(static_cast<std::size_t>(n.commodityCount()) * static_cast<std::size_t>(n.arcCount()), 0.0);
+  r.status = solveFormulation(n, scopes, {false, false, false}, options, r);
+  if (r.status == FlowStatus::Infeasible && options.explain)
+    r.explanation = detail::explainInfeasibility(n, scopes, options, r.backendSolves);
+  if (r.status == FlowStatus::Optimal) fillCosts(n, r);
+  return r;
+}
+
+// Integral solve by row generation. Start from every commodity's own optimum (the fast path
+// without the joint capacities, a relaxation). While some joint capacity is violated, add it
+// to the active set and re-solve the MIP over the commodities the active constraints involve;
+// all others keep their own optimum, which stays optimal because no active constraint names
+// them. Each round solves a relaxation exactly, so the first routing that meets every
+// capacity is optimal (lexicographically too), and an infeasible round proves infeasibility.
+FlowResult viaRowGeneration(const Network& n, const std::vector<CommodityScope>& scopes,
+                            const FlowOptions& options) {
+  FlowResult r = fastPath(n, scopes, options);
+  if (r.status != FlowStatus::Optimal) return r;  // one commodity alone cannot pass: explained
+  const FlowResult independent = r;
+  const std::vector<detail::CapacityConstraint> all = detail::bindingCapacityConstraints(n, scopes, false);
+  std::vector<char> active(all.size(), 0);
+  std::vector<detail::CapacityConstraint> rows;
+  std::vector<char> mask(static_cast<std::size_t>(n.commodityCount()), 0);
+  for (;;) {
+    bool added = false;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      if (active[i] || loadOf(n, all[i], r) <= static_cast<double>(all[i].capacity) + 1e-6) continue;
+      active[i] = 1;
+      added = true;
+      rows.push_back(all[i]);
+      for (CommodityId k : all[i].commodities) mask[k.index()] = 1;
+    }
+    if (!added) break;
+    r.method = FlowMethod::Mip;
+    detail::FormulationOptions fo{true, false, false};
+    fo.commodityMask = &mask;
+    fo.constraints = &rows;
+    r.flows = independent.flows;
+    r.status = solveFormulation(n, scopes, fo, options, r);
+    if (r.status == FlowStatus::Infeasible && options.explain)
+      r.explanation = detail::explainInfeasibility(n, scopes, options, r.backendSolves);
+    if (r.status != FlowStatus::Optimal) return r;
+  }
   fillCosts(n, r);
   return r;
 }
@@ -143,10 +198,17 @@ FlowResult solve(const Network& n, const FlowOptions& options) {
     if (options.explain) r.explanation = std::move(x);
     return r;
   }
-  if (options.integral && options.allowFastPath &&
-      detail::bindingCapacityConstraints(n, scopes, false).empty())
-    return fastPath(n, scopes, options);
-  return viaLp(n, scopes, options);
+  if (!options.integral) return viaLp(n, scopes, options);
+  if (options.allowFastPath) return viaRowGeneration(n, scopes, options);
+  // The full MIP at once (no combinatorial steps): the reference the fast paths are tested on.
+  FlowResult r;
+  r.method = FlowMethod::Mip;
+  r.flows.assign(static_cast<std::size_t>(n.commodityCount()) * static_cast<std::size_t>(n.arcCount()), 0.0);
+  r.status = solveFormulation(n, scopes, {true, false, false}, options, r);
+  if (r.status == FlowStatus::Infeasible && options.explain)
+    r.explanation = detail::explainInfeasibility(n, scopes, options, r.backendSolves);
+  if (r.status == FlowStatus::Optimal) fillCosts(n, r);
+  return r;
 }
 
 FlowResult solveRelaxation(const Network& n, const FlowOptions& options) {
