@@ -83,6 +83,7 @@ class Reader {
 
   std::optional<Iri> expand(const std::string& name, const toml::node* where) {
     if (name.find("://") != std::string::npos || name.rfind("urn:", 0) == 0) return name;
+    if (name.rfind("_:", 0) == 0) return name;  // a blank node of an OWL dump, kept verbatim
     if (auto colon = name.find(':'); colon != std::string::npos) {
       auto it = prefixes_.find(name.substr(0, colon));
       if (it == prefixes_.end()) {
@@ -102,7 +103,8 @@ class Reader {
   std::optional<Iri> classRef(const std::string& name, const toml::node* where, const OrganizationModel& m) {
     auto iri = expand(name, where);
     if (!iri) return std::nullopt;
-    if (!m.classes.count(*iri)) {
+    // Blank nodes (anonymous interface individuals of OWL dumps) are not classes to declare.
+    if (!m.classes.count(*iri) && iri->rfind("_:", 0) != 0) {
       diags_.error(pos(where), "unknown class '" + name + "' (declare it under [classes], [agents] or [functionalities])");
       return std::nullopt;
     }
