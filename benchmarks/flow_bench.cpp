@@ -8,6 +8,7 @@
 // Usage: bench_flow [repetitions=50] [seed=2026]
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -31,7 +32,11 @@ struct Instance {
 // Carriers wander over the locations; every payload follows a random ride-or-wait walk that
 // respects the residual carrier capacity, so the instance is feasible by construction, and
 // its waypoints are points of that walk (the requirements it serves).
-Instance makeInstance(std::uint32_t seed, int capacityBoost, int droppedCarriers, std::string name) {
+// perCarrier: one arc per moving carrier (its own capacity, a cost depending on the carrier) as
+// the caller builds it to name carriers and count transfers; payloads then compete for the
+// cheap carriers, which exercises the row generation.
+Instance makeInstance(std::uint32_t seed, int capacityBoost, int droppedCarriers, std::string name,
+                      bool perCarrier = false) {
   std::mt19937 rng(seed);
   auto pick = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
   NetworkBuilder b;
@@ -82,15 +87,21 @@ Instance makeInstance(std::uint32_t seed, int capacityBoost, int droppedCarriers
   for (int t = 0; t + 1 < kTimepoints; ++t)
     for (int l = 0; l < kLocations; ++l) {
       b.addArc(node[t][l], node[t + 1][l], kUnlimited, 0.0);
-      for (int l2 = 0; l2 < kLocations; ++l2) {
+      for (int l2 = 0; l2 < kLocations && perCarrier; ++l2)
+        for (int c = droppedCarriers; c < kCarriers; ++c)
+          if (l2 != l && where[c][t] == l && where[c][t + 1] == l2) {
+            const ArcId a = b.addArc(node[t][l], node[t + 1][l2], std::max(0, tcap[c] + capacityBoost), 1.0 + c % 3);
+            b.setClassCapacity(a, bulky, 2);
+          }
+      for (int l2 = 0; l2 < kLocations && !perCarrier; ++l2) {
         if (l2 == l) continue;
         std::int64_t cap = 0;
         int carriers = 0;
         for (int c = droppedCarriers; c < kCarriers; ++c)
-          if (where[c][t] == l && where[c][t + 1] == l2) { cap += tcap[c] + capacityBoost; ++carriers; }
+          if (where[c][t] == l && where[c][t + 1] == l2) { cap += std::max(0, tcap[c] + capacityBoost); ++carriers; }
         if (carriers == 0) continue;
         const ArcId a = b.addArc(node[t][l], node[t + 1][l2], cap, 1.0);  // cost: one leg ridden
-        b.setClassCapacity(a, bulky, 2 * carriers + capacityBoost);
+        b.setClassCapacity(a, bulky, std::max(0, 2 * carriers + capacityBoost));
       }
     }
   for (int l = 0; l < kLocations; ++l) b.addArc(node[kTimepoints - 1][l], end, kUnlimited, 0.0);
@@ -101,21 +112,26 @@ Instance makeInstance(std::uint32_t seed, int capacityBoost, int droppedCarriers
 struct Row {
   std::string instance, mode, status, method;
   int nodes = 0, arcs = 0, rows = 0, columns = 0, solves = 0, explanationSize = 0;
-  double cost = 0.0, medianMs = 0.0, maxMs = 0.0;
+  double cost = 0.0, medianMs = 0.0, maxMs = 0.0, medianCpuMs = 0.0;
 };
 
 Row measure(const Instance& inst, const std::string& mode, const FlowOptions& o, int reps) {
   Row row;
   row.instance = inst.name;
   row.mode = mode;
-  std::vector<double> ms;
+  std::vector<double> ms, cpu;
   FlowResult r;
   for (int i = 0; i < reps; ++i) {
+    // Wall time, and this process's CPU time (the machine may be shared).
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     r = o.integral ? solve(inst.network, o) : solveRelaxation(inst.network, o);
+    cpu.push_back(1000.0 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(ms.begin(), ms.end());
+  std::sort(cpu.begin(), cpu.end());
+  row.medianCpuMs = cpu[cpu.size() / 2];
   row.medianMs = ms[ms.size() / 2];
   row.maxMs = ms.back();
   row.status = std::string(statusName(r.status));
@@ -140,7 +156,11 @@ int main(int argc, char** argv) {
   const std::vector<Instance> instances{
       makeInstance(seed, 0, 0, "paper-shape tight"),
       makeInstance(seed, 8, 0, "paper-shape roomy"),
+      makeInstance(seed, -1, 0, "paper-shape 1 unit less per carrier"),
+      makeInstance(seed, -2, 0, "paper-shape 2 units less per carrier"),
       makeInstance(seed, 0, 3, "paper-shape 3 carriers fewer"),
+      makeInstance(seed, 0, 0, "paper-shape per-carrier arcs", true),
+      makeInstance(seed, -1, 0, "paper-shape per-carrier arcs, 1 unit less", true),
   };
   std::vector<Row> rows;
   for (const Instance& inst : instances) {
@@ -153,7 +173,7 @@ int main(int argc, char** argv) {
   }
   const std::string dir = std::string(REDPLAN_SOURCE_DIR) + "/benchmarks/results/";
   std::ofstream csv(dir + "flow.csv"), json(dir + "flow.json"), md(dir + "flow.md");
-  csv << "instance,mode,status,method,nodes,arcs,lp_rows,lp_columns,backend_solves,explanation_size,cost,median_ms,max_ms\n";
+  csv << "instance,mode,status,method,nodes,arcs,lp_rows,lp_columns,backend_solves,explanation_size,cost,median_ms,max_ms,median_cpu_ms\n";
   json << "[\n";
   md << "# bench_flow: flow stage at the paper mission's size\n\n"
      << "Synthetic space-time network: " << kTimepoints << " timepoints x " << kLocations << " locations, "
@@ -161,25 +181,25 @@ int main(int argc, char** argv) {
      << " immobile commodities with waypoints; seed " << seed << ", " << reps
      << " repetitions, median and max wall time per call. Upstream's LP for the paper plan: 1 502 rows x 1 695 columns. "
      << "Target: solve() < 10 ms.\n\n"
-     << "| instance | mode | status | method | nodes | arcs | LP rows | LP cols | solves | expl. | cost | median ms | max ms |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+     << "| instance | mode | status | method | nodes | arcs | LP rows | LP cols | solves | expl. | cost | median ms | max ms | median CPU ms |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& r = rows[i];
     char buf[512];
-    std::snprintf(buf, sizeof buf, "%s,%s,%s,%s,%d,%d,%d,%d,%d,%d,%.3f,%.3f,%.3f\n", r.instance.c_str(), r.mode.c_str(),
+    std::snprintf(buf, sizeof buf, "%s,%s,%s,%s,%d,%d,%d,%d,%d,%d,%.3f,%.3f,%.3f,%.3f\n", r.instance.c_str(), r.mode.c_str(),
                   r.status.c_str(), r.method.c_str(), r.nodes, r.arcs, r.rows, r.columns, r.solves, r.explanationSize,
-                  r.cost, r.medianMs, r.maxMs);
+                  r.cost, r.medianMs, r.maxMs, r.medianCpuMs);
     csv << buf;
     std::snprintf(buf, sizeof buf,
                   "  {\"instance\": \"%s\", \"mode\": \"%s\", \"status\": \"%s\", \"method\": \"%s\", \"nodes\": %d, "
                   "\"arcs\": %d, \"lp_rows\": %d, \"lp_columns\": %d, \"backend_solves\": %d, \"explanation_size\": %d, "
-                  "\"cost\": %.3f, \"median_ms\": %.3f, \"max_ms\": %.3f}%s\n",
+                  "\"cost\": %.3f, \"median_ms\": %.3f, \"max_ms\": %.3f, \"median_cpu_ms\": %.3f}%s\n",
                   r.instance.c_str(), r.mode.c_str(), r.status.c_str(), r.method.c_str(), r.nodes, r.arcs, r.rows,
-                  r.columns, r.solves, r.explanationSize, r.cost, r.medianMs, r.maxMs, i + 1 < rows.size() ? "," : "");
+                  r.columns, r.solves, r.explanationSize, r.cost, r.medianMs, r.maxMs, r.medianCpuMs, i + 1 < rows.size() ? "," : "");
     json << buf;
-    std::snprintf(buf, sizeof buf, "| %s | %s | %s | %s | %d | %d | %d | %d | %d | %d | %.0f | %.3f | %.3f |\n",
+    std::snprintf(buf, sizeof buf, "| %s | %s | %s | %s | %d | %d | %d | %d | %d | %d | %.0f | %.3f | %.3f | %.3f |\n",
                   r.instance.c_str(), r.mode.c_str(), r.status.c_str(), r.method.c_str(), r.nodes, r.arcs, r.rows,
-                  r.columns, r.solves, r.explanationSize, r.cost, r.medianMs, r.maxMs);
+                  r.columns, r.solves, r.explanationSize, r.cost, r.medianMs, r.maxMs, r.medianCpuMs);
     md << buf;
     std::fputs(buf, stdout);
   }
