@@ -102,7 +102,11 @@ void checkAssignments(const VerifyContext& ctx) {
     if (!ts || !te) continue;
     const auto& loc = m.location(r.location).name;
     for (auto a : agents) {
-      if (!presentDuring(ctx.index.route(a), loc, *ts, *te)) {
+      // an available agent without a route stays at its start location for the whole mission
+      const auto* route = ctx.index.route(a);
+      const bool present = route != nullptr ? presentDuring(route, loc, *ts, *te)
+                                            : m.agent(a).available() && m.agent(a).start == r.location;
+      if (!present) {
         ctx.add(ViolationKind::Presence, fmt::format("{}: {} is not at {} during the whole [{}, {}]", what,
                                                      m.agent(a).name, loc, seconds(*ts), seconds(*te)));
       }
