@@ -28,6 +28,8 @@ struct RandomShape {
   double unlimitedShare = 0.3;  ///< share of arcs without a total capacity
   bool classes = true;   ///< use one class with per-arc limits
   bool secondary = true; ///< random secondary costs
+  int minCapacity = 0;   ///< finite total capacities are drawn from [minCapacity, maxCapacity]
+  int maxCapacity = 3;   ///< see minCapacity
 };
 
 /// A layered random DAG with random capacities, costs and commodities.
@@ -40,7 +42,7 @@ inline Network randomNetwork(std::mt19937& rng, const RandomShape& shape) {
     for (int i = 0; i < shape.width; ++i) l.push_back(b.addNode());
   const ClassId bulky = shape.classes ? b.addClass() : ClassId();
   auto addRandomArc = [&](NodeId u, NodeId v) {
-    const std::int64_t cap = chance(shape.unlimitedShare) ? kUnlimited : pick(0, 3);
+    const std::int64_t cap = chance(shape.unlimitedShare) ? kUnlimited : pick(shape.minCapacity, shape.maxCapacity);
     const ArcId a = b.addArc(u, v, cap, pick(0, 3));
     if (shape.secondary && chance(0.5)) b.setSecondaryCost(a, pick(0, 2));
     if (bulky.valid() && chance(0.3)) b.setClassCapacity(a, bulky, pick(0, 2));

@@ -73,6 +73,35 @@ TEST_CASE("multi-commodity flow: optimal routings equal exhaustive enumeration")
   CHECK(fast >= 50);
 }
 
+TEST_CASE("multi-commodity flow: row generation agrees with the full MIP beyond brute-force sizes") {
+  std::mt19937 rng(31);
+  int rowGenerated = 0, optimal = 0;
+  for (int round = 0; round < 100; ++round) {
+    RandomShape shape;
+    shape.layers = 5;
+    shape.width = 3;
+    shape.commodities = 6;
+    shape.maxUnits = 3;
+    shape.unlimitedShare = 0.2;
+    shape.minCapacity = 2;
+    shape.maxCapacity = 6;
+    const Network n = randomNetwork(rng, shape);
+    FlowOptions full;
+    full.allowFastPath = false;
+    const FlowResult a = solve(n), b = solve(n, full);
+    INFO("round " << round << ": " << describe(a) << " vs " << describe(b));
+    REQUIRE(a.status == b.status);
+    if (a.status != FlowStatus::Optimal) continue;
+    ++optimal;
+    CHECK(checkFlow(n, a) == "");
+    CHECK(a.cost == doctest::Approx(b.cost));
+    CHECK(a.secondaryCost == doctest::Approx(b.secondaryCost));
+    if (a.method == FlowMethod::Mip) ++rowGenerated;
+  }
+  MESSAGE(optimal << " optimal, " << rowGenerated << " needed row generation");
+  CHECK(rowGenerated >= 20);
+}
+
 TEST_CASE("multi-commodity flow: explanations are sound nogoods and minimal ones irreducible") {
   std::mt19937 rng(17);
   int explained = 0, minimal = 0, structural = 0;
