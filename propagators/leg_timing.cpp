@@ -61,19 +61,16 @@ long long requiredGap(const LegTimingData& data, const std::vector<std::vector<i
   return need;
 }
 
-LegTiming::LegTiming(Home home, ViewArray<IntView>& pos, IntView t0, IntView t1,
-                     std::shared_ptr<const LegTimingData> data)
-    : Propagator(home), pos_(pos), t0_(t0), t1_(t1), data_(std::move(data)) {
+LegTiming::LegTiming(Home home, ViewArray<IntView>& pos, IntView gap, std::shared_ptr<const LegTimingData> data)
+    : Propagator(home), pos_(pos), gap_(gap), data_(std::move(data)) {
   pos_.subscribe(home, *this, Int::PC_INT_DOM);
-  t0_.subscribe(home, *this, Int::PC_INT_BND);
-  t1_.subscribe(home, *this, Int::PC_INT_BND);
+  gap_.subscribe(home, *this, Int::PC_INT_BND);
   home.notice(*this, AP_DISPOSE);
 }
 
 LegTiming::LegTiming(Space& home, LegTiming& other) : Propagator(home, other), data_(other.data_) {
   pos_.update(home, other.pos_);
-  t0_.update(home, other.t0_);
-  t1_.update(home, other.t1_);
+  gap_.update(home, other.gap_);
 }
 
 Propagator* LegTiming::copy(Space& home) { return new (home) LegTiming(home, *this); }
@@ -84,15 +81,13 @@ PropCost LegTiming::cost(const Space&, const ModEventDelta&) const {
 
 void LegTiming::reschedule(Space& home) {
   pos_.reschedule(home, *this, Int::PC_INT_DOM);
-  t0_.reschedule(home, *this, Int::PC_INT_BND);
-  t1_.reschedule(home, *this, Int::PC_INT_BND);
+  gap_.reschedule(home, *this, Int::PC_INT_BND);
 }
 
 std::size_t LegTiming::dispose(Space& home) {
   home.ignore(*this, AP_DISPOSE);
   pos_.cancel(home, *this, Int::PC_INT_DOM);
-  t0_.cancel(home, *this, Int::PC_INT_BND);
-  t1_.cancel(home, *this, Int::PC_INT_BND);
+  gap_.cancel(home, *this, Int::PC_INT_BND);
   data_.~shared_ptr();
   (void)Propagator::dispose(home);
   return sizeof(*this);
@@ -133,12 +128,10 @@ ExecStatus LegTiming::propagate(Space& home, const ModEventDelta&) {
     auto it = travel.find(leg);
     need = std::max<long long>(need, (it != travel.end() ? it->second : 0) + reconfigurationSeconds(ks, d));
   }
-  // need >= 0: the layers are ordered in time even without a leg.
-  if (static_cast<long long>(t0_.min()) + need > Int::Limits::max) return ES_FAILED;
-  GECODE_ME_CHECK(t1_.gq(home, static_cast<int>(t0_.min() + need)));
-  GECODE_ME_CHECK(t0_.lq(home, static_cast<int>(t1_.max() - need)));
+  if (need > Int::Limits::max) return ES_FAILED;
+  GECODE_ME_CHECK(gap_.gq(home, static_cast<int>(need)));
   // 2. A mobile agent at a known place cannot go where it cannot arrive within the largest gap.
-  const long long maxGap = static_cast<long long>(t1_.max()) - t0_.min();
+  const long long maxGap = gap_.max();
   for (int a = 0; a < n; ++a) {
     if (!d.mobile[static_cast<std::size_t>(a)]) continue;
     IntView& p0 = view(a, k);
@@ -153,17 +146,16 @@ ExecStatus LegTiming::propagate(Space& home, const ModEventDelta&) {
     }
     for (int i = 0; i < nd; ++i) GECODE_ME_CHECK(p1.nq(home, drop[i]));
   }
-  if (allFixed && t0_.assigned() && t1_.assigned()) return home.ES_SUBSUMED(*this);
+  if (allFixed) return home.ES_SUBSUMED(*this);
   return ES_NOFIX;
 }
 
-ExecStatus LegTiming::post(Home home, ViewArray<IntView>& pos, IntView t0, IntView t1,
-                           std::shared_ptr<const LegTimingData> data) {
-  (void) new (home) LegTiming(home, pos, t0, t1, std::move(data));
+ExecStatus LegTiming::post(Home home, ViewArray<IntView>& pos, IntView gap, std::shared_ptr<const LegTimingData> data) {
+  (void) new (home) LegTiming(home, pos, gap, std::move(data));
   return ES_OK;
 }
 
-void legTiming(Home home, const IntVarArgs& pos, IntVar t0, IntVar t1, LegTimingData data) {
+void legTiming(Home home, const IntVarArgs& pos, IntVar gap, LegTimingData data) {
   const int width = data.layer + 2;
   if (data.layer < 0 || pos.size() % width != 0) throw ArgumentError("legTiming", "positions are not agents x (layer+2)");
   const auto n = static_cast<std::size_t>(pos.size() / width);
@@ -175,7 +167,8 @@ void legTiming(Home home, const IntVarArgs& pos, IntVar t0, IntVar t1, LegTiming
     if (t < 0 || static_cast<std::size_t>(t) >= data.travel.size()) throw ArgumentError("legTiming", "unknown type");
   GECODE_POST;
   ViewArray<IntView> p(home, pos);
-  GECODE_ES_FAIL(LegTiming::post(home, p, IntView(t0), IntView(t1), std::make_shared<const LegTimingData>(std::move(data))));
+  GECODE_ME_FAIL(IntView(gap).gq(home, 0));
+  GECODE_ES_FAIL(LegTiming::post(home, p, IntView(gap), std::make_shared<const LegTimingData>(std::move(data))));
 }
 
 }  // namespace redplan::propagators

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // LegTiming: the time between two consecutive layers must hold every leg made in that gap:
-//   tau_{k+1} - tau_k >= rho(G) + max over mobile members of G of travel(l, l')
+//   gap_k = tau_{k+1} - tau_k >= rho(G) + max over mobile members of G of travel(l, l')
 // for every group G of agents going l -> l' in gap k (semantics §3.4: a leg takes at least
 // distance / v of its slowest carrier and departs after the reconfiguration at l has finished).
 // rho follows the verifier's reading: the members are partitioned by the leg they arrived on
@@ -9,7 +9,8 @@
 // always late enough, since every member has arrived by tau_k.
 // Before all positions are known the bound uses the members that are certain (rho and travel
 // both grow with the group); the propagator also removes destinations a mobile agent cannot reach
-// within the largest possible gap. Without any leg the gap is still >= 0 (layers are ordered).
+// within the largest possible gap. The model posts tau_{k+1} = tau_k + gap_k; bounding the gap variable
+// itself (not only the times) lets requirement durations (sums of gaps) see every leg inside them.
 #pragma once
 
 #include <gecode/int.hh>
@@ -38,12 +39,11 @@ struct LegTimingData {
 /// pos[agent][layer 0..layer+1].
 [[nodiscard]] long long requiredGap(const LegTimingData& data, const std::vector<std::vector<int>>& pos);
 
-/// The propagator (views: positions agent-major with layer+2 entries per agent, tau_k, tau_{k+1}).
+/// The propagator (views: positions agent-major with layer+2 entries per agent, gap_k).
 class LegTiming : public Gecode::Propagator {
  public:
   static Gecode::ExecStatus post(Gecode::Home home, Gecode::ViewArray<Gecode::Int::IntView>& pos,
-                                 Gecode::Int::IntView t0, Gecode::Int::IntView t1,
-                                 std::shared_ptr<const LegTimingData> data);
+                                 Gecode::Int::IntView gap, std::shared_ptr<const LegTimingData> data);
   LegTiming(Gecode::Space& home, LegTiming& other);
   Gecode::Propagator* copy(Gecode::Space& home) override;
   Gecode::PropCost cost(const Gecode::Space& home, const Gecode::ModEventDelta& med) const override;
@@ -52,15 +52,14 @@ class LegTiming : public Gecode::Propagator {
   std::size_t dispose(Gecode::Space& home) override;
 
  private:
-  LegTiming(Gecode::Home home, Gecode::ViewArray<Gecode::Int::IntView>& pos, Gecode::Int::IntView t0,
-            Gecode::Int::IntView t1, std::shared_ptr<const LegTimingData> data);
+  LegTiming(Gecode::Home home, Gecode::ViewArray<Gecode::Int::IntView>& pos, Gecode::Int::IntView gap,
+            std::shared_ptr<const LegTimingData> data);
   Gecode::ViewArray<Gecode::Int::IntView> pos_;
-  Gecode::Int::IntView t0_, t1_;
+  Gecode::Int::IntView gap_;
   std::shared_ptr<const LegTimingData> data_;
 };
 
-/// Post the leg timing of gap data.layer; pos holds, per agent, layers 0..layer+1 (agent-major).
-void legTiming(Gecode::Home home, const Gecode::IntVarArgs& pos, Gecode::IntVar t0, Gecode::IntVar t1,
-               LegTimingData data);
+/// Post gap >= need of the legs of gap data.layer; pos holds, per agent, layers 0..layer+1 (agent-major).
+void legTiming(Gecode::Home home, const Gecode::IntVarArgs& pos, Gecode::IntVar gap, LegTimingData data);
 
 }  // namespace redplan::propagators

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <gecode/minimodel.hh>
+
 #include "propagators/argument_error.hpp"
 
 namespace redplan::propagators {
@@ -23,6 +25,18 @@ double ReliabilityFactor::survival(double ts, double te) const {
     }
     default:
       return 1.0 - p;
+  }
+}
+
+double ReliabilityFactor::survivalUpper(double tsMin, double tsMax, double teMin, double durMin) const {
+  const double plain = survival(std::min(tsMax, teMin), teMin);
+  const double d = std::max({0.0, durMin, teMin - tsMax});
+  switch (failureKind) {
+    case 1: return std::min(plain, std::exp(-lambda * d));
+    case 2:
+      if (beta >= 1.0 && eta > 0) return std::min(plain, survival(std::max(0.0, tsMin), std::max(0.0, tsMin) + d));
+      return plain;
+    default: return plain;
   }
 }
 
@@ -45,6 +59,21 @@ double reliabilityOf(const std::vector<ReliabilityFactor>& factors, const std::v
   return r;
 }
 
+namespace {
+template <class Survival>
+int scaledWith(const std::vector<ReliabilityFactor>& factors, const std::vector<int>& n, Survival survival,
+               int resolution) {
+  double r = 1.0;
+  for (const auto& f : factors) {
+    long long avail = 0;
+    for (std::size_t m = 0; m < n.size() && m < f.perType.size(); ++m) avail += static_cast<long long>(f.perType[m]) * n[m];
+    r *= rsub(f.required, static_cast<int>(avail), survival(f));
+  }
+  const double v = std::floor(r * resolution + 1e-9);
+  return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(resolution)));
+}
+}  // namespace
+
 int scaledReliability(const std::vector<ReliabilityFactor>& factors, const std::vector<int>& n, double ts,
                       double te, int resolution) {
   // The tiny epsilon keeps values such as 0.95*0.95 that are exact in decimal from flooring one below.
@@ -52,13 +81,14 @@ int scaledReliability(const std::vector<ReliabilityFactor>& factors, const std::
   return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(resolution)));
 }
 
-ReliabilityBound::ReliabilityBound(Home home, ViewArray<IntView>& n, IntView ts, IntView te, IntView r,
+ReliabilityBound::ReliabilityBound(Home home, ViewArray<IntView>& n, IntView ts, IntView te, IntView dur, IntView r,
                                    std::shared_ptr<const std::vector<ReliabilityFactor>> factors,
                                    int resolution)
-    : Propagator(home), n_(n), ts_(ts), te_(te), r_(r), factors_(std::move(factors)), resolution_(resolution) {
+    : Propagator(home), n_(n), ts_(ts), te_(te), dur_(dur), r_(r), factors_(std::move(factors)), resolution_(resolution) {
   n_.subscribe(home, *this, Int::PC_INT_BND);
   ts_.subscribe(home, *this, Int::PC_INT_BND);
   te_.subscribe(home, *this, Int::PC_INT_BND);
+  dur_.subscribe(home, *this, Int::PC_INT_BND);
   r_.subscribe(home, *this, Int::PC_INT_BND);
   home.notice(*this, AP_DISPOSE);
 }
@@ -68,6 +98,7 @@ ReliabilityBound::ReliabilityBound(Space& home, ReliabilityBound& other)
   n_.update(home, other.n_);
   ts_.update(home, other.ts_);
   te_.update(home, other.te_);
+  dur_.update(home, other.dur_);
   r_.update(home, other.r_);
 }
 
@@ -81,6 +112,7 @@ void ReliabilityBound::reschedule(Space& home) {
   n_.reschedule(home, *this, Int::PC_INT_BND);
   ts_.reschedule(home, *this, Int::PC_INT_BND);
   te_.reschedule(home, *this, Int::PC_INT_BND);
+  dur_.reschedule(home, *this, Int::PC_INT_BND);
   r_.reschedule(home, *this, Int::PC_INT_BND);
 }
 
@@ -89,6 +121,7 @@ std::size_t ReliabilityBound::dispose(Space& home) {
   n_.cancel(home, *this, Int::PC_INT_BND);
   ts_.cancel(home, *this, Int::PC_INT_BND);
   te_.cancel(home, *this, Int::PC_INT_BND);
+  dur_.cancel(home, *this, Int::PC_INT_BND);
   r_.cancel(home, *this, Int::PC_INT_BND);
   factors_.~shared_ptr();
   (void)Propagator::dispose(home);
@@ -101,9 +134,10 @@ ExecStatus ReliabilityBound::propagate(Space& home, const ModEventDelta&) {
     lo[static_cast<std::size_t>(m)] = n_[m].min();
     hi[static_cast<std::size_t>(m)] = n_[m].max();
   }
-  const double teEarly = te_.min();
-  const double tsLate = std::min(ts_.max(), te_.min());
-  const int upper = scaledReliability(*factors_, hi, tsLate, teEarly, resolution_);
+  const double tsMin = ts_.min(), tsMax = ts_.max(), teMin = te_.min(), durMin = dur_.min();
+  const int upper = scaledWith(
+      *factors_, hi, [&](const ReliabilityFactor& f) { return f.survivalUpper(tsMin, tsMax, teMin, durMin); },
+      resolution_);
   const int lower = scaledReliability(*factors_, lo, ts_.min(), te_.max(), resolution_);
   GECODE_ME_CHECK(r_.lq(home, upper));
   GECODE_ME_CHECK(r_.gq(home, lower));
@@ -111,13 +145,21 @@ ExecStatus ReliabilityBound::propagate(Space& home, const ModEventDelta&) {
   return ES_FIX;
 }
 
-ExecStatus ReliabilityBound::post(Home home, ViewArray<IntView>& n, IntView ts, IntView te, IntView r,
+ExecStatus ReliabilityBound::post(Home home, ViewArray<IntView>& n, IntView ts, IntView te, IntView dur, IntView r,
                                   std::shared_ptr<const std::vector<ReliabilityFactor>> factors, int resolution) {
-  (void) new (home) ReliabilityBound(home, n, ts, te, r, std::move(factors), resolution);
+  (void) new (home) ReliabilityBound(home, n, ts, te, dur, r, std::move(factors), resolution);
   return ES_OK;
 }
 
 void reliabilityBound(Home home, const IntVarArgs& n, IntVar ts, IntVar te, IntVar r,
+                      std::vector<ReliabilityFactor> factors, int resolution) {
+  GECODE_POST;
+  IntVar dur(home, Int::Limits::min, Int::Limits::max);
+  rel(home, dur == te - ts);
+  reliabilityBound(home, n, ts, te, dur, r, std::move(factors), resolution);
+}
+
+void reliabilityBound(Home home, const IntVarArgs& n, IntVar ts, IntVar te, IntVar dur, IntVar r,
                       std::vector<ReliabilityFactor> factors, int resolution) {
   if (resolution <= 0) throw ArgumentError("reliabilityBound", "resolution must be positive");
   for (const auto& f : factors) {
@@ -128,7 +170,7 @@ void reliabilityBound(Home home, const IntVarArgs& n, IntVar ts, IntVar te, IntV
   }
   GECODE_POST;
   ViewArray<IntView> views(home, n);
-  GECODE_ES_FAIL(ReliabilityBound::post(home, views, IntView(ts), IntView(te), IntView(r),
+  GECODE_ES_FAIL(ReliabilityBound::post(home, views, IntView(ts), IntView(te), IntView(dur), IntView(r),
                                         std::make_shared<const std::vector<ReliabilityFactor>>(std::move(factors)),
                                         resolution));
 }

@@ -6,6 +6,9 @@
 // non-decreasing in ts for any failure distribution (the cumulative hazard never decreases). Hence
 // R at (max counts, ts as late and te as early as the domains allow) bounds r from above and
 // R at (min counts, earliest ts, latest te) from below; at a full assignment r is exact.
+// A duration view d = te - ts (its lower bound fed by the legs inside the requirement) tightens
+// the upper bound for models whose survival over a fixed length is largest at the earliest start
+// (constant, exponential, Weibull with beta >= 1): S(ts.min + d.min) / S(ts.min).
 #pragma once
 
 #include <gecode/int.hh>
@@ -28,6 +31,8 @@ struct ReliabilityFactor {
   std::string component;     ///< class IRI (explanations)
   /// Survival of one instance over [ts, te] seconds (S(te)/S(ts); 1-p for constant models).
   [[nodiscard]] double survival(double ts, double te) const;
+  /// An upper bound of survival(ts, te) over ts in [tsMin, tsMax], te >= teMin, te - ts >= durMin.
+  [[nodiscard]] double survivalUpper(double tsMin, double tsMax, double teMin, double durMin) const;
 };
 
 /// rsub(r, n, p) = 1 - (1 - p^r)^(n/r) if n >= r else 0.
@@ -43,7 +48,8 @@ struct ReliabilityFactor {
 class ReliabilityBound : public Gecode::Propagator {
  public:
   static Gecode::ExecStatus post(Gecode::Home home, Gecode::ViewArray<Gecode::Int::IntView>& n,
-                                 Gecode::Int::IntView ts, Gecode::Int::IntView te, Gecode::Int::IntView r,
+                                 Gecode::Int::IntView ts, Gecode::Int::IntView te, Gecode::Int::IntView dur,
+                                 Gecode::Int::IntView r,
                                  std::shared_ptr<const std::vector<ReliabilityFactor>> factors, int resolution);
   ReliabilityBound(Gecode::Space& home, ReliabilityBound& other);
   Gecode::Propagator* copy(Gecode::Space& home) override;
@@ -54,15 +60,19 @@ class ReliabilityBound : public Gecode::Propagator {
 
  private:
   ReliabilityBound(Gecode::Home home, Gecode::ViewArray<Gecode::Int::IntView>& n, Gecode::Int::IntView ts,
-                   Gecode::Int::IntView te, Gecode::Int::IntView r,
+                   Gecode::Int::IntView te, Gecode::Int::IntView dur, Gecode::Int::IntView r,
                    std::shared_ptr<const std::vector<ReliabilityFactor>> factors, int resolution);
   Gecode::ViewArray<Gecode::Int::IntView> n_;
-  Gecode::Int::IntView ts_, te_, r_;
+  Gecode::Int::IntView ts_, te_, dur_, r_;
   std::shared_ptr<const std::vector<ReliabilityFactor>> factors_;
   int resolution_;
 };
 
-/// Post r = floor(resolution * R(n, [ts, te])) (bounds of r narrowed from the domains of n, ts, te).
+/// Post r = floor(resolution * R(n, [ts, te])) (bounds of r narrowed from the domains of n, ts, te,
+/// and of dur, which the caller keeps equal to te - ts).
+void reliabilityBound(Gecode::Home home, const Gecode::IntVarArgs& n, Gecode::IntVar ts, Gecode::IntVar te,
+                      Gecode::IntVar dur, Gecode::IntVar r, std::vector<ReliabilityFactor> factors, int resolution);
+/// Same, with dur = te - ts posted here.
 void reliabilityBound(Gecode::Home home, const Gecode::IntVarArgs& n, Gecode::IntVar ts, Gecode::IntVar te,
                       Gecode::IntVar r, std::vector<ReliabilityFactor> factors, int resolution);
 

@@ -48,6 +48,7 @@ MissionModel::MissionModel(std::shared_ptr<const ModelInstance> instance) : inst
 
 MissionModel::MissionModel(MissionModel& other) : IntMinimizeSpace(other), instance_(other.instance_) {
   times_.update(*this, other.times_);
+  gaps_.update(*this, other.gaps_);
   horizon_.update(*this, other.horizon_);
   composition_.update(*this, other.composition_);
   counts_.update(*this, other.counts_);
@@ -93,8 +94,11 @@ void MissionModel::postTime() {
   const auto& sem = in.options.semantics;
   const int K = nLayers(in);
   rel(*this, times_[in.layerOrder[0]] == 0);
-  // The layer order is a linear extension of the qualitative network: times follow it.
-  for (int k = 0; k + 1 < K; ++k) rel(*this, times_[in.layerOrder[k]] <= times_[in.layerOrder[k + 1]]);
+  // The layer order is a linear extension of the qualitative network: times follow it. The gaps
+  // are variables of their own so that leg timing bounds them and durations add them up.
+  gaps_ = IntVarArray(*this, std::max(0, K - 1), 0, std::max(0, in.horizonMax));
+  for (int k = 0; k + 1 < K; ++k)
+    rel(*this, times_[in.layerOrder[static_cast<std::size_t>(k + 1)]] == times_[in.layerOrder[static_cast<std::size_t>(k)]] + gaps_[k]);
   for (const auto& r : in.relations) {
     switch (r.kind) {
       case ModelRelation::Kind::Less: rel(*this, times_[r.lhs] + 1 <= times_[r.rhs]); break;
@@ -229,8 +233,7 @@ void MissionModel::postRoutesLayered() {
     propagators::transportCapacity(*this, from, to, transport);
     auto data = timing;
     data.layer = k;
-    propagators::legTiming(*this, history, times_[in.layerOrder[static_cast<std::size_t>(k)]],
-                           times_[in.layerOrder[static_cast<std::size_t>(k + 1)]], std::move(data));
+    propagators::legTiming(*this, history, gaps_[k], std::move(data));
   }
   // Immobile agents of a type nothing mobile can carry stay where they are.
   // Occupancy: requirements active at the same layer at different locations share the pool.
@@ -408,7 +411,13 @@ void MissionModel::postCost() {
     const auto& req = in.requirements[static_cast<std::size_t>(r)];
     IntVarArgs cnt;
     for (int t = 0; t < T; ++t) cnt << count(r, t);
-    propagators::reliabilityBound(*this, cnt, times_[req.from], times_[req.to], reliability_[r], req.reliability, K);
+    // Duration = the gaps between its layers (so it sees the legs made inside the requirement).
+    IntVarArgs inside;
+    for (int k = in.layerOf(req.from); k < in.layerOf(req.to); ++k) inside << gaps_[k];
+    IntVar dur(*this, 0, std::max(0, in.horizonMax));
+    if (inside.size() > 0) linear(*this, inside, IRT_EQ, dur);
+    rel(*this, dur == times_[req.to] - times_[req.from]);
+    propagators::reliabilityBound(*this, cnt, times_[req.from], times_[req.to], dur, reliability_[r], req.reliability, K);
     IntVar s(*this, 0, K);
     rel(*this, s, IRT_EQ, reliability_[r], Reify(satisfied_[r], RM_IMP));
     rel(*this, s, IRT_EQ, K, Reify(expr(*this, !satisfied_[r]), RM_IMP));

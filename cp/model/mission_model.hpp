@@ -92,6 +92,7 @@ class MissionModel : public Gecode::IntMinimizeSpace {
 
   std::shared_ptr<const ModelInstance> instance_;
   Gecode::IntVarArray times_;
+  Gecode::IntVarArray gaps_;  // tau(layer k+1) - tau(layer k)
   Gecode::IntVar horizon_;
   Gecode::IntVarArray composition_;
   Gecode::IntVarArray counts_;

@@ -2,6 +2,8 @@
 // Every custom propagator against a brute-force checker on tiny domains (propagator_check.hpp).
 #include <doctest/doctest.h>
 
+#include <gecode/minimodel.hh>
+
 #include "propagator_check.hpp"
 #include "propagators/argument_error.hpp"
 #include "propagators/composition_support.hpp"
@@ -70,6 +72,24 @@ TEST_SUITE("propagators") {
                     400);
   }
 
+  TEST_CASE("reliability bound: with a separate duration variable kept equal to te - ts") {
+    const auto factors = sampleFactors();
+    constexpr int kRes = 40;
+    // x = n0, ts, te, dur, r (one count: the first factor's type)
+    std::vector<ReliabilityFactor> one{factors[0]};
+    one[0].perType = {2};
+    one[0].beta = 1.0;  // duration-only survival: the tightened bound applies
+    checkPropagator({{0, 2}, {0, 2}, {0, 4}, {0, 4}, {0, kRes}},
+                    [&](CheckSpace& s) {
+                      Gecode::rel(s, s.x[3] == s.x[2] - s.x[1]);
+                      reliabilityBound(s, {s.x[0]}, s.x[1], s.x[2], s.x[3], s.x[4], one, kRes);
+                    },
+                    [&](const std::vector<int>& a) {
+                      return a[3] == a[2] - a[1] && a[4] == scaledReliability(one, {a[0]}, a[1], a[2], kRes);
+                    },
+                    400);
+  }
+
   TEST_CASE("reliability bound: the paper's SherpaTT example gives 0.8125") {
     // Localization, Locomotion, Mapping, PowerSource 1/1 and Camera 1 of 2, all p = 0.95.
     std::vector<ReliabilityFactor> f;
@@ -124,9 +144,8 @@ TEST_SUITE("propagators") {
     data.travel = {{0, 2, 2, 0}, {0, 100, 100, 0}};
     data.coalitionSeconds = 1;
     data.agentSeconds = 1;
-    // pos agent-major: agent a layers 0..2 at x[3a..3a+2]; then t1 (layer 1), t2 (layer 2)
+    // pos agent-major: agent a layers 0..2 at x[3a..3a+2]; then the gap between layers 1 and 2
     std::vector<std::pair<int, int>> dom(9, {0, 1});
-    dom.push_back({0, 3});
     dom.push_back({0, 9});
     auto posOf = [](const std::vector<int>& a) {
       return std::vector<std::vector<int>>{{a[0], a[1], a[2]}, {a[3], a[4], a[5]}, {a[6], a[7], a[8]}};
@@ -135,9 +154,9 @@ TEST_SUITE("propagators") {
                     [&](CheckSpace& s) {
                       Gecode::IntVarArgs pos;
                       for (int i = 0; i < 9; ++i) pos << s.x[i];
-                      legTiming(s, pos, s.x[9], s.x[10], data);
+                      legTiming(s, pos, s.x[9], data);
                     },
-                    [&](const std::vector<int>& a) { return a[10] - a[9] >= requiredGap(data, posOf(a)); }, 400);
+                    [&](const std::vector<int>& a) { return a[9] >= requiredGap(data, posOf(a)); }, 400);
   }
 
   TEST_CASE("leg timing: rho of the paper formula and of the upstream sum") {
