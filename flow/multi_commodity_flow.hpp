@@ -3,12 +3,14 @@
 //
 // solve() routes every item of every commodity from its origin through its waypoints to its
 // destination, within total and per-class arc capacities, at minimum primary cost and, among
-// those, minimum secondary cost (lexicographic). It picks
-//   * the combinatorial fast path (successive shortest paths, flow/min_cost_flow.hpp) when the
-//     problem decomposes exactly: no joint capacity can bind (single commodity, or every shared
-//     capacity exceeds what the commodities could put on it);
-//   * otherwise the arc-based MIP through flow::LpSolver (GLPK), with arcs pruned to those on
-//     some origin -> waypoints -> destination path of the commodity.
+// those, minimum secondary cost (lexicographic). With the default options it
+//   * routes every commodity alone by successive shortest paths (flow/min_cost_flow.hpp), a
+//     relaxation that is exact when no joint capacity is violated (single commodity, roomy
+//     carriers);
+//   * otherwise adds the violated capacities as rows and solves the arc-based MIP through
+//     flow::LpSolver (GLPK) over the commodities they involve, until nothing is violated (row
+//     generation; exact). allowFastPath = false solves the full MIP at once.
+// Arcs are pruned to those on some origin -> waypoints -> destination path of the commodity.
 // On infeasibility it explains: a set of capacities (arc total, or arc x class) such that the
 // network stays infeasible even when every OTHER capacity is removed — a sound nogood "raise one
 // of these capacities" (flow/infeasibility_explanation.cpp).
@@ -28,7 +30,7 @@ namespace redplan::flow {
 /// How solve() may proceed.
 struct FlowOptions {
   bool integral = true;      ///< false: LP relaxation only (a bound; flows may be fractional)
-  bool allowFastPath = true; ///< use successive shortest paths when exact
+  bool allowFastPath = true; ///< independent shortest paths + row generation (else full MIP)
   bool explain = true;       ///< compute an Explanation when Infeasible
   int maxExplanationSolves = 64;  ///< cap on MIP re-solves while minimising an explanation
   LpLimits limits;           ///< per backend solve
@@ -53,7 +55,7 @@ struct Explanation {
   bool minimal = false;   ///< true when no capacity can be dropped (irreducible)
 };
 
-/// How the answer was obtained.
+/// How the answer was obtained: shortest paths only, a MIP (full or row-generated), or the LP.
 enum class FlowMethod { FastPath, Mip, LpRelaxation };
 
 /// The answer of solve(). Flow values are per (commodity, arc); integral unless integral=false.
