@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// libFuzzer target: the mission reader and validator on arbitrary bytes. Anything may be
+// libFuzzer target: the mission reader, validator and temporal network on arbitrary bytes. Anything may be
 // rejected with diagnostics; nothing may crash, hang or leak. The organisation model is a small
 // one built in code so that iterations stay fast and every validation branch is reachable.
 #include <cstddef>
@@ -8,6 +8,7 @@
 
 #include "cp/mission/mission_reader.hpp"
 #include "cp/mission/mission_writer.hpp"
+#include "cp/temporal/instance.hpp"
 #include "orgmodel/vocabulary.hpp"
 
 namespace {
@@ -45,6 +46,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto xml = redplan::cp::writeMissionXml(*result.mission);
     const auto again = redplan::cp::loadMissionText(xml, "fuzz-written.xml", options);
     if (!again.mission || !again.mission->sameContent(*result.mission)) __builtin_trap();
+    // temporal validation, point algebra, STN and overlap cliques (capped) must not crash either
+    const auto instance = redplan::cp::Instance::create(result.mission);
+    if (instance.instance == nullptr && !instance.diagnostics.hasErrors()) __builtin_trap();
   }
   return 0;
 }

@@ -52,11 +52,16 @@ void PointAlgebraNetwork::constrain(std::size_t a, std::size_t b, PointRelation 
 }
 
 bool PointAlgebraNetwork::closePathConsistency() {
-  // PC-2 style queue over pairs whose label changed.
   std::vector<std::pair<std::size_t, std::size_t>> queue;
   for (std::size_t i = 0; i < n_; ++i)
     for (std::size_t j = 0; j < n_; ++j)
       if (i != j && rel_[i * n_ + j] != kAnyRelation) queue.emplace_back(i, j);
+  return propagate(std::move(queue));
+}
+
+// PC-2 style: revise every triangle through a pair whose label changed. On a closed network,
+// seeding only the pairs just tightened restores closure (what minimise() relies on).
+bool PointAlgebraNetwork::propagate(std::vector<std::pair<std::size_t, std::size_t>> queue) {
   while (!queue.empty()) {
     const auto [i, j] = queue.back();
     queue.pop_back();
@@ -154,9 +159,10 @@ void PointAlgebraNetwork::minimise() {
         if (!(relation(i, j) & b)) continue;
         PointAlgebraNetwork probe = *this;
         probe.constrain(i, j, b);
-        if (probe.closePathConsistency() && probe.consistent()) keep |= b;
+        if (probe.propagate({{i, j}, {j, i}}) && probe.consistent()) keep |= b;
       }
       constrain(i, j, keep);
+      propagate({{i, j}, {j, i}});  // keeps the network closed; removes only unrealisable relations
     }
   }
 }

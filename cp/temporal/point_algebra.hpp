@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace redplan::cp {
@@ -48,6 +49,7 @@ class PointAlgebraNetwork {
   [[nodiscard]] std::vector<int> someOrder() const;
 
  private:
+  bool propagate(std::vector<std::pair<std::size_t, std::size_t>> queue);
   std::size_t n_;
   std::vector<PointRelation> rel_;
 };

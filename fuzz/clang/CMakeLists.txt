@@ -16,7 +16,8 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
 set(SAN -fsanitize=address,undefined -fno-omit-frame-pointer -g -O1)
-file(GLOB _core CONFIGURE_DEPENDS ${ROOT}/common/*.cpp ${ROOT}/orgmodel/*.cpp ${ROOT}/cp/mission/*.cpp)
+file(GLOB _core CONFIGURE_DEPENDS ${ROOT}/common/*.cpp ${ROOT}/orgmodel/*.cpp ${ROOT}/cp/mission/*.cpp
+  ${ROOT}/cp/temporal/*.cpp)
 # The TOML reader may use C++20 features this clang lacks; the fuzz targets do not need it.
 set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 try_compile(_toml_ok ${CMAKE_CURRENT_BINARY_DIR}/toml_probe SOURCES ${ROOT}/orgmodel/toml_io.cpp
