@@ -57,23 +57,30 @@ std::vector<int> distanceTable(const cp::ModelInstance& in) {
 
 void postMissionBranching(cp::MissionModel& model, const SearchOptions& opts, std::uint64_t seed) {
   using namespace Gecode;
+  if (opts.branching == Branching::ModelDefault) {
+    model.branchDefault();
+    branch(model, model.cost(), INT_VAL_MIN());
+    return;
+  }
   const auto& in = model.instance();
   const int types = static_cast<int>(in.types.size());
   const int agents = static_cast<int>(in.agents.size());
   branch(model, model.satisfied(), BOOL_VAR_NONE(), BOOL_VAL_MAX());
   const auto order = requirementsInLayerOrder(in);
   Rnd rnd(deriveSeed(seed, 0x434f4d50));  // "COMP"
+  // All compositions first (in layer order), then all assignments: choosing what is needed
+  // everywhere before who serves it lets the pool-sharing constraints prune the compositions.
+  IntVarArgs comp;
+  BoolVarArgs rows;
   for (int r : order) {
-    IntVarArgs comp;
     for (int t = 0; t < types; ++t) comp << model.composition(r, t);
-    if (opts.randomTieBreak)
-      branch(model, comp, INT_VAR_NONE(), INT_VAL_RND(rnd));
-    else
-      branch(model, comp, INT_VAR_NONE(), INT_VAL_MIN());
-    BoolVarArgs row;
-    for (int a = 0; a < agents; ++a) row << model.assigned(r, a);
-    branch(model, row, BOOL_VAR_NONE(), BOOL_VAL_MAX());
+    for (int a = 0; a < agents; ++a) rows << model.assigned(r, a);
   }
+  if (opts.randomTieBreak)
+    branch(model, comp, INT_VAR_NONE(), INT_VAL_RND(rnd));
+  else
+    branch(model, comp, INT_VAR_NONE(), INT_VAL_MIN());
+  branch(model, rows, BOOL_VAR_NONE(), BOOL_VAL_MAX());
   const int layers = layersOf(model);
   const std::vector<int> dist = distanceTable(in);
   const int locations = static_cast<int>(in.locations.size());

@@ -190,6 +190,13 @@ std::vector<OptionSpec> buildTable() {
                      REDPLAN_REF(search.lnsProofEvery), 0, 1e6));
   t.push_back(boolOpt({"search.random-tie-break", "", "break variable-selection ties at random (seeded)", ""},
                       REDPLAN_REF(search.randomTieBreak)));
+  t.push_back(choiceOpt({"search.branching", "branching", "branchers: staged (per requirement, route brancher) or model-default", ""},
+                        REDPLAN_REF(search.branching), {"staged", "model-default"},
+                        [](std::string_view s) -> std::optional<Branching> {
+                          if (s == "staged") return Branching::Staged;
+                          if (s == "model-default") return Branching::ModelDefault;
+                          return std::nullopt;
+                        }));
   // flow
   t.push_back(boolOpt({"flow.integral", "", "integral flows (false: LP relaxation only, a bound)", ""},
                       REDPLAN_REF(flow.integral)));

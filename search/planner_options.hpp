@@ -33,6 +33,12 @@ enum class Strategy {
   Lns,           ///< large neighbourhood search around the best plan, with periodic complete runs
 };
 
+/// Which branchers search/ posts on the root (search/branching.hpp).
+enum class Branching {
+  Staged,        ///< requirement by requirement (composition, agents), route brancher, times
+  ModelDefault,  ///< the model's own default (cp::MissionModel::branchDefault)
+};
+
 /// Engine, restarts and limits.
 struct SearchOptions {
   Strategy strategy = Strategy::Bab;  ///< engine
@@ -49,6 +55,7 @@ struct SearchOptions {
   std::int64_t lnsIterationFails = 200;  ///< LNS: fail limit of one neighbourhood
   std::int64_t lnsProofEvery = 8;     ///< LNS: a complete run (doubling fail limit) every N neighbourhoods
   bool randomTieBreak = false;        ///< break variable-selection ties at random (seeded)
+  Branching branching = Branching::Staged;  ///< which branching is posted on the root
 };
 
 /// What the outer layer prints and writes.

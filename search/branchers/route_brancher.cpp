@@ -74,11 +74,10 @@ class RouteBrancher : public Gecode::Brancher {
   }
 
  private:
-  /// First unassigned position in layer-major order, or -1.
+  /// First unassigned position in agent-major order (so the previous layer is fixed), or -1.
   int nextIndex() const {
-    for (int l = 0; l < layers_; ++l)
-      for (int a = 0; a < agents_; ++a)
-        if (!x_[a * layers_ + l].assigned()) return a * layers_ + l;
+    for (int i = 0; i < x_.size(); ++i)
+      if (!x_[i].assigned()) return i;
     return -1;
   }
 
