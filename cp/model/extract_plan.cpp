@@ -52,8 +52,10 @@ Plan extractPlan(const MissionModel& model) {
     ra.reliability = in.reliability(r, counts, model.times()[req.from].val(), model.times()[req.to].val());
     if (ra.satisfied) {
       ++satisfied;
-      saf = anySatisfied ? std::min(saf, ra.reliability) : ra.reliability;
-      anySatisfied = true;
+      if (!req.start) {  // start requirements are not part of SAF (docs/semantics-notes.md)
+        saf = anySatisfied ? std::min(saf, ra.reliability) : ra.reliability;
+        anySatisfied = true;
+      }
     }
     plan.requirements.push_back(std::move(ra));
   }

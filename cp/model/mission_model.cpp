@@ -421,10 +421,10 @@ void MissionModel::postCost() {
     IntVar s(*this, 0, K);
     rel(*this, s, IRT_EQ, reliability_[r], Reify(satisfied_[r], RM_IMP));
     rel(*this, s, IRT_EQ, K, Reify(expr(*this, !satisfied_[r]), RM_IMP));
-    safIn << s;
+    if (!req.start) safIn << s;  // start requirements are not part of SAF (docs/semantics-notes.md)
   }
   safety_ = IntVar(*this, 0, K);
-  if (R > 0) min(*this, safIn, safety_);
+  if (safIn.size() > 0) min(*this, safIn, safety_);
   else rel(*this, safety_, IRT_EQ, K);
   satCount_ = IntVar(*this, 0, std::max(0, R));
   linear(*this, satisfied_, IRT_EQ, satCount_);

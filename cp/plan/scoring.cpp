@@ -111,8 +111,12 @@ ScoreBreakdown scorePlan(const Mission& mission, const Plan& plan, const Semanti
       const double ts = index.time(r.from).value_or(0.0);
       const double te = index.time(r.to).value_or(ts);
       rs.reliability = requirementReliability(mission, r, agents, ts, te);
-      s.saf = anySatisfied ? std::min(s.saf, rs.reliability) : rs.reliability;
-      anySatisfied = true;
+      // Start requirements only say where agents begin: they carry no task and are left out of
+      // SAF (docs/semantics-notes.md "Safety"), as upstream's first layer is.
+      if (!r.start) {
+        s.saf = anySatisfied ? std::min(s.saf, rs.reliability) : rs.reliability;
+        anySatisfied = true;
+      }
     }
     s.requirements.push_back(rs);
   }
