@@ -100,12 +100,15 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
   result.stats.engine = run.stats;
 
   if (run.best) {
-    const double cost = run.best->realCost();
     const bool optimal = run.outcome == EngineOutcome::Complete;
     result.status = optimal ? SolveStatus::Optimal : SolveStatus::Feasible;
+    cp::Plan plan = cp::extractPlan(*run.best);
+    // The engine bounds the model's integer cost; the plan's cost is the exact score, equal to it
+    // up to 1/costResolution. Report bound and gap against the exact score so that gap 0 means
+    // optimal and bound <= cost always holds.
+    const double cost = plan.cost.cost;
     result.bound = optimal ? cost : std::min(rootBound, cost);
     result.gap = relativeGap(cost, *result.bound);
-    cp::Plan plan = cp::extractPlan(*run.best);
     plan.status = toPlanStatus(result.status);
     plan.cost.bound = result.bound;
     plan.cost.gap = result.gap;

@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// search::solve over the corpus missions of benchmarks/solve_missions.txt: those marked solvable
+// give a plan the independent verifier accepts (3 s each), those marked infeasible are proved
+// infeasible. Skips loudly without the corpus.
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cp/mission/mission_reader.hpp"
+#include "cp/plan/verifier.hpp"
+#include "search/solve.hpp"
+#include "test_paths.hpp"
+
+using namespace redplan;
+
+TEST_SUITE("search") {
+TEST_CASE("solve corpus: solvable missions give verified plans, infeasible ones are proved infeasible") {
+  if (!test::corpusAvailable()) {
+    MESSAGE("SKIPPED: corpus not found at " << test::kCorpusDir);
+    return;
+  }
+  std::ifstream list(test::kSourceDir / "benchmarks" / "solve_missions.txt");
+  REQUIRE(list);
+  std::string line;
+  int solvable = 0, infeasible = 0;
+  while (std::getline(list, line)) {
+    std::stringstream ss(line);
+    std::string path, expected;
+    if (!(ss >> path >> expected) || path[0] == '#' || path.rfind("../shared/corpus/", 0) != 0) continue;
+    const auto file = test::kCorpusDir / path.substr(std::string("../shared/corpus/").size());
+    INFO(file.string());
+    cp::LoadOptions load;
+    load.catalog = orgmodel::Catalog::fromEnvironment();
+    auto loaded = cp::loadMission(file, load);
+    INFO(loaded.diagnostics.format());
+    REQUIRE(loaded.mission);
+    search::PlannerOptions o;
+    o.search.timeLimitSeconds = expected == "infeasible" ? 30 : 3;
+    auto r = search::solve(loaded.mission, o);
+    INFO(r.diagnostics.format());
+    if (expected == "disputed") {  // README and model disagree; measured in the benchmark, not asserted
+      MESSAGE("not asserted (disputed expectation): " << file.string() << " -> " << search::toString(r.status));
+      continue;
+    }
+    if (expected == "infeasible") {
+      ++infeasible;
+      CHECK((r.status == search::SolveStatus::Infeasible));
+      continue;
+    }
+    ++solvable;
+    REQUIRE(r.best);
+    CHECK((r.status == search::SolveStatus::Optimal || r.status == search::SolveStatus::Feasible));
+    auto report = cp::verifyPlan(*loaded.mission, *r.best, r.best->options);
+    std::string all;
+    for (const auto& v : report.violations) all += std::string(cp::toString(v.kind)) + ": " + v.message + "\n";
+    INFO(all);
+    CHECK(report.valid());
+    REQUIRE(r.bound);
+    CHECK(*r.bound <= r.best->cost.cost + 1e-9);
+  }
+  CHECK(solvable >= 15);
+  CHECK(infeasible >= 1);
+}
+}
