@@ -13,6 +13,7 @@
 
 #include "cp/plan/verifier_context.hpp"
 #include "orgmodel/agent_properties.hpp"
+#include "orgmodel/coalition.hpp"
 #include "orgmodel/connectivity.hpp"
 #include "orgmodel/reconfiguration.hpp"
 
@@ -172,6 +173,23 @@ void checkLegs(const VerifyContext& ctx) {
       demand += orgmodel::atomicProperties(model, type).transportDemand;
       if (!carrierTypes.empty() && !canDock(model, type, carrierTypes)) {
         ctx.add(ViolationKind::Connectivity, fmt::format("{}: {} has no interface compatible with any carrier", what, n));
+      }
+    }
+    // The whole travelling group must split into physically connectable groups that each move
+    // (semantics §3.4); capacity and class limits are checked below with their own messages.
+    if (!leg.carried.empty() && !carrierTypes.empty()) {
+      orgmodel::ModelPool travelling;
+      for (const auto* group : {&leg.carriers, &leg.carried}) {
+        for (const auto& n : *group) {
+          if (const auto a = ctx.index.agent(n); a.valid()) travelling[m.poolEntry(m.agent(a).type).type] += 1;
+        }
+      }
+      orgmodel::CoalitionOptions connectOnly;
+      connectOnly.checkCapacity = false;
+      connectOnly.checkClassLimits = false;
+      if (!orgmodel::findCoalitionStructure(model, travelling, connectOnly).feasible) {
+        ctx.add(ViolationKind::Connectivity,
+                fmt::format("{}: the travelling agents cannot be split into connectable groups that each move", what));
       }
     }
     if (!leg.carried.empty() && carrierTypes.empty()) {
