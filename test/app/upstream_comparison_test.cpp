@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Issue 5: redplan's best cost against upstream TemPl's stored solutions on the same missions.
+//
+// Every reference run under the corpus' sample_mission/ is solved by `redplan solve` (short limit,
+// seed 1) and every stored upstream final_solution_network.gexf is imported; both are verified and
+// scored by `redplan analyse --upstream-compatible` (the readings upstream used, same derived E_max),
+// so the costs are comparable. Asserted: redplan's plan verifies and its cost is <= every upstream
+// plan's cost; where redplan proves the mission infeasible, every upstream plan must be rejected
+// by the verifier (a valid plan would contradict the proof). The full table with 20 s solves is
+// benchmarks/upstream_comparison.sh.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+#include "test_paths.hpp"
+
+namespace fs = std::filesystem;
+using redplan::test::kCorpusDir;
+using redplan::test::kRedplanExe;
+
+namespace {
+
+struct Run {
+  int code = -1;
+  std::string out;
+};
+
+/// Run `redplan <args>` with stdout captured and stderr discarded.
+Run runRedplan(const std::string& args) {
+  const std::string cmd = kRedplanExe.string() + " " + args + " 2>/dev/null";
+  Run r;
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p != nullptr);
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.out.append(buf, n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+
+/// The mission XML of a reference run (specs/ also holds configuration.xml).
+fs::path missionOf(const fs::path& runDir) {
+  for (const auto& e : fs::directory_iterator(runDir / "specs"))
+    if (e.path().extension() == ".xml" && e.path().filename() != "configuration.xml") return e.path();
+  return {};
+}
+
+bool hasLatLong(const fs::path& mission) {
+  std::ifstream in(mission);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return text.find("<latitude>") != std::string::npos;
+}
+
+/// Cost of a plan under the upstream-compatible options.
+double scoreOf(const fs::path& mission, const fs::path& plan) {
+  Run a = runRedplan("analyse --upstream-compatible " + quoted(mission) + " " + quoted(plan) + " --format json");
+  REQUIRE(a.code == 0);
+  return nlohmann::json::parse(a.out).at("cost").get<double>();
+}
+
+}  // namespace
+
+TEST_SUITE("app") {
+TEST_CASE("upstream comparison: redplan's verified cost is at most every stored upstream solution's") {
+  if (!redplan::test::corpusAvailable()) {
+    MESSAGE("SKIPPED: corpus not found at " << kCorpusDir.string());
+    return;
+  }
+  const fs::path samples = kCorpusDir / "templ/test/data/solution_simulation/sample_mission";
+  REQUIRE(fs::is_directory(samples));
+  const fs::path tmp = fs::temp_directory_path() / ("redplan_upstream_cmp_" + std::to_string(getpid()));
+  fs::create_directories(tmp);
+
+  std::vector<fs::path> runs;
+  for (const auto& e : fs::directory_iterator(samples))
+    if (e.is_directory()) runs.push_back(e.path());
+  std::sort(runs.begin(), runs.end());
+  CHECK(runs.size() == 5);
+
+  int compared = 0;
+  for (const fs::path& runDir : runs) {
+    const std::string run = runDir.filename().string();
+    CAPTURE(run);
+    const fs::path mission = missionOf(runDir);
+    REQUIRE(!mission.empty());
+    // The paper mission (test2, lat/long, 14 agents) needs longer than the small ones.
+    const bool latLong = hasLatLong(mission);
+    const std::string limit = latLong ? "12" : "3";
+    const fs::path rplan = tmp / (run + "-redplan.json");
+    Run s = runRedplan("solve " + quoted(mission) +
+                       " --min-activity 1800 --model.rho upstream --templ-compat --seed 1 --time-limit " + limit +
+                       (latLong ? " --distance-metric legacy-swapped-mercator" : "") + " --json --out " +
+                       quoted(rplan));
+    const std::string status = nlohmann::json::parse(s.out).at("status").get<std::string>();
+    CAPTURE(status);
+    const bool infeasible = status == "infeasible";
+    double rcost = 0.0;
+    if (!infeasible) {
+      REQUIRE(s.code == 0);
+      Run v = runRedplan("verify -q --upstream-compatible " + quoted(mission) + " " + quoted(rplan));
+      REQUIRE(v.code == 0);
+      rcost = scoreOf(mission, rplan);
+    }
+    for (const auto& e : fs::directory_iterator(runDir)) {
+      const fs::path gexf = e.path() / "final_solution_network.gexf";
+      if (!fs::exists(gexf)) continue;
+      const std::string sol = e.path().filename().string();
+      CAPTURE(sol);
+      const fs::path uplan = tmp / (run + "-" + sol + ".json");
+      Run imp = runRedplan("import-templ --upstream-compatible " + quoted(mission) + " " + quoted(gexf) + " -o " +
+                           quoted(uplan));
+      REQUIRE(imp.code == 0);
+      Run uv = runRedplan("verify -q --upstream-compatible " + quoted(mission) + " " + quoted(uplan));
+      const bool upstreamValid = uv.code == 0;
+      if (infeasible) {
+        CHECK_FALSE(upstreamValid);  // a valid upstream plan would refute redplan's proof
+        continue;
+      }
+      const double ucost = scoreOf(mission, uplan);
+      MESSAGE(run << "/" << sol << ": upstream " << ucost << (upstreamValid ? " (valid)" : " (rejected)")
+                  << ", redplan " << rcost);
+      CHECK(rcost <= ucost + 1e-9);
+      ++compared;
+    }
+  }
+  CHECK(compared >= 8);
+  fs::remove_all(tmp);
+}
+}
