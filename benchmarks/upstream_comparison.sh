@@ -67,7 +67,7 @@ for runDir in "$samples"/*/; do
     uplan="$tmp/$run-$sol.json"
     "$exe" import-templ --upstream-compatible "$mission" "$gexf" -o "$uplan" >/dev/null
     set +e
-    nviol=$("$exe" verify -q --upstream-compatible "$mission" "$uplan" 2>&1 | grep -c .)
+    nviol=$("$exe" verify -q --upstream-compatible "$mission" "$uplan" 2>/dev/null | grep -c .)
     "$exe" verify -q --upstream-compatible "$mission" "$uplan" >/dev/null 2>&1
     vrc=$?
     set -e
