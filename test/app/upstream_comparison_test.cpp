@@ -47,7 +47,13 @@ Run runRedplan(const std::string& args) {
   return r;
 }
 
-std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+/// Single-quoted for the shell (appended piecewise: GCC 12 warns falsely on "'" + s + "'").
+std::string quoted(const fs::path& p) {
+  std::string s = p.string();
+  s.insert(s.begin(), '\'');
+  s.push_back('\'');
+  return s;
+}
 
 /// The mission XML of a reference run (specs/ also holds configuration.xml).
 fs::path missionOf(const fs::path& runDir) {
