@@ -367,6 +367,43 @@ TEST_SUITE("cp/plan") {
     CHECK(r.count(ViolationKind::Connectivity) + r.count(ViolationKind::ClassLimit) == r.violations.size());
   }
 
+  TEST_CASE("verifier: a leg's whole group must be connectable, not only each carried agent to a carrier") {
+    // Payloads with a passive interface only: each one docks to the SherpaTT (active-passive),
+    // but three of them need three active slots in one connected group and the SherpaTT has two.
+    // The same plan with TransTerrA's Payload (one active, one passive slot: they chain) is fine.
+    const std::string s = std::string(orgmodel::vocab::kSchema);
+    auto threePayloads = [&](MissionSpec& spec) {
+      for (auto& p : spec.pool) {
+        if (p.model == s + "Payload") p.count = 3;
+      }
+      for (auto& req : spec.requirements) {
+        for (auto& r : req.resources) {
+          if (r.model == s + "Payload") r.minCount = 3;
+        }
+      }
+    };
+    auto chaining = editedMission("one-rover-one-payload", threePayloads);
+    auto passiveOnly = std::make_shared<orgmodel::OrganizationModel>(*chaining->model());
+    REQUIRE(passiveOnly->agentTypes.at(s + "Payload").resources.erase(s + "EmiActive") == 1);
+    auto r = Mission::create(chaining->spec(), passiveOnly);
+    INFO(r.diagnostics.format());
+    REQUIRE(r.mission);
+    Plan plan;
+    plan.costReported = false;
+    plan.times = {{"t0", 0}, {"t1", 1}, {"t2", 20000}, {"t3", 21000}};
+    plan.agents.push_back({"SherpaTT#0", "", {{"depot", 0, 10000}, {"site", 12000, std::nullopt}}});
+    for (const char* a : {"Payload#0", "Payload#1", "Payload#2"}) {
+      plan.agents.push_back({a, "", {{"depot", 0, 10000}, {"site", 12000, std::nullopt}}});
+    }
+    plan.legs = {{"depot", "site", 10000, 12000, {"SherpaTT#0"}, {"Payload#0", "Payload#1", "Payload#2"}}};
+    const auto withChains = verifyPlan(*chaining, plan, plan.options);
+    INFO(kinds(withChains));
+    CHECK(withChains.count(ViolationKind::Connectivity) == 0);
+    const auto withoutChains = verifyPlan(*r.mission, plan, plan.options);
+    INFO(kinds(withoutChains));
+    CHECK(withoutChains.count(ViolationKind::Connectivity) == 1);
+  }
+
   TEST_CASE("verifier: leg policy one-per-timepoint-slot") {
     auto mission = loadTiny("relay-three-sites");
     Plan plan = loadTinyPlan("relay-three-sites");  // SherpaTT#1 leaves depot and siteB within [t1,t2)
