@@ -27,24 +27,12 @@ ExitCode runAnalyse(const AnalyseArgs& args) {
     std::cerr << "redplan analyse: error: --format: expected text, markdown, json or dot, got '" << args.format << "'\n";
     return ExitCode::BadInput;
   }
+  const auto loaded = loadPlanAndMission("analyse", args.source, args.planFile, args.overrides, false);
+  if (!loaded) return ExitCode::BadInput;
+  const auto* plan = &loaded->plan;
+  const auto* options = &loaded->options;
   Diagnostics diags;
-  const auto plan = cp::readPlanFile(args.planFile, diags);
-  if (!plan) {
-    std::cerr << diags.format();
-    return ExitCode::BadInput;
-  }
-  std::string error;
-  const auto options = args.overrides.apply(plan->options, error);
-  if (!options) {
-    std::cerr << "redplan analyse: error: " << error << "\n";
-    return ExitCode::BadInput;
-  }
-  const auto mission = cp::loadMissionFor(args.source, *options);
-  for (const auto& d : mission.diagnostics.items()) {
-    if (d.severity == Severity::Error) std::cerr << d.format() << "\n";
-  }
-  if (!mission.mission) return ExitCode::BadInput;
-  const std::string text = cp::analysePlan(*mission.mission, *plan, *options, *format);
+  const std::string text = cp::analysePlan(*loaded->mission, *plan, *options, *format);
   if (args.output.empty()) {
     std::cout << text;
   } else if (!cp::writeFileAtomically(args.output, text, diags)) {

@@ -20,6 +20,30 @@ void addMissionSourceOptions(CLI::App& cmd, cp::MissionSource& source) {
   cmd.add_option("--om-path", source.omPath, "directory searched first for ontology files (repeatable)");
 }
 
+std::optional<LoadedPlan> loadPlanAndMission(const std::string& command, const cp::MissionSource& source,
+                                             const std::string& planFile, const cp::SemanticOverrides& overrides,
+                                             bool showWarnings) {
+  Diagnostics diags;
+  auto plan = cp::readPlanFile(planFile, diags);
+  if (!plan) {
+    std::cerr << diags.format();
+    return std::nullopt;
+  }
+  std::string error;
+  auto options = overrides.apply(plan->options, error);
+  if (!options) {
+    std::cerr << "redplan " << command << ": error: " << error << "\n";
+    return std::nullopt;
+  }
+  auto mission = cp::loadMissionFor(source, *options);
+  for (const auto& d : mission.diagnostics.items()) {
+    const bool shown = showWarnings ? d.severity != Severity::Note : d.severity == Severity::Error;
+    if (shown) std::cerr << d.format() << "\n";
+  }
+  if (!mission.mission) return std::nullopt;
+  return LoadedPlan{std::move(*plan), std::move(*options), mission.mission};
+}
+
 void addSemanticOverrideOptions(CLI::App& cmd, cp::SemanticOverrides& o) {
   cmd.add_flag("--upstream-compatible", o.upstreamCompatible,
                "upstream TemPl readings: legacy distance, 1800 s min-activity, upstream rho, templ-compat, "
@@ -46,24 +70,11 @@ struct VerifyArgs {
 };
 
 ExitCode runVerify(const VerifyArgs& args) {
-  Diagnostics diags;
-  const auto plan = cp::readPlanFile(args.planFile, diags);
-  if (!plan) {
-    std::cerr << diags.format();
-    return ExitCode::BadInput;
-  }
-  std::string error;
-  const auto options = args.overrides.apply(plan->options, error);
-  if (!options) {
-    std::cerr << "redplan verify: error: " << error << "\n";
-    return ExitCode::BadInput;
-  }
-  const auto mission = cp::loadMissionFor(args.source, *options);
-  for (const auto& d : mission.diagnostics.items()) {
-    if (d.severity != Severity::Note) std::cerr << d.format() << "\n";
-  }
-  if (!mission.mission) return ExitCode::BadInput;
-  const auto report = cp::verifyPlan(*mission.mission, *plan, *options);
+  const auto loaded = loadPlanAndMission("verify", args.source, args.planFile, args.overrides, true);
+  if (!loaded) return ExitCode::BadInput;
+  const auto* plan = &loaded->plan;
+  const auto* options = &loaded->options;
+  const auto report = cp::verifyPlan(*loaded->mission, *plan, *options);
   for (const auto& v : report.violations) std::cout << v.message << "\n";
   if (!args.quiet) {
     const auto& s = report.score;

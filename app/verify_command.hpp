@@ -5,6 +5,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <optional>
+#include <string>
+
+#include "cp/plan/plan.hpp"
 #include "cp/plan/plan_loading.hpp"
 
 namespace redplan::app {
@@ -14,5 +18,18 @@ void addMissionSourceOptions(CLI::App& cmd, cp::MissionSource& source);
 /// --upstream-compatible, --min-activity, --rho, --templ-compat, --allow-partial, --alpha,
 /// --beta, --epsilon, --e-max, --distance, --leg-policy.
 void addSemanticOverrideOptions(CLI::App& cmd, cp::SemanticOverrides& overrides);
+
+/// A plan with the mission it belongs to and the semantic options it is judged under.
+struct LoadedPlan {
+  cp::Plan plan;                          ///< the plan file's content
+  cp::SemanticOptions options;            ///< the plan's options with the overrides applied
+  std::shared_ptr<const cp::Mission> mission;  ///< the mission, loaded under those options
+};
+
+/// Read PLAN.json, apply the overrides, load the mission. On bad input prints the diagnostics
+/// (warnings too if `showWarnings`) prefixed with `command`, and returns nothing (exit 2).
+std::optional<LoadedPlan> loadPlanAndMission(const std::string& command, const cp::MissionSource& source,
+                                             const std::string& planFile, const cp::SemanticOverrides& overrides,
+                                             bool showWarnings);
 
 }  // namespace redplan::app
