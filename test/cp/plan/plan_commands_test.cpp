@@ -3,6 +3,8 @@
 // on bad input), and upstream's logged energy reproduced from our model's power values.
 #include <doctest/doctest.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -26,7 +28,9 @@ struct Run {
 
 Run run(const std::string& args) {
   const auto dir = fs::temp_directory_path();
-  const auto out = dir / "redplan-plan-cmd.out", err = dir / "redplan-plan-cmd.err";
+  // per process: ctest runs test cases of this file in parallel, each in its own process
+  const std::string tag = std::to_string(::getpid());
+  const auto out = dir / ("redplan-plan-cmd-" + tag + ".out"), err = dir / ("redplan-plan-cmd-" + tag + ".err");
   const std::string cmd = test::kRedplanExe.string() + " " + args + " >" + out.string() + " 2>" + err.string();
   const int status = std::system(cmd.c_str());
   Run r;
