@@ -8,10 +8,14 @@
 
 namespace redplan::app {
 
+void addMissionSourceOptions(CLI::App& cmd, std::string& mission, std::string& om, std::vector<std::string>& omPath) {
+  cmd.add_option("MISSION", mission, "mission XML file (TemPl format)")->required();
+  cmd.add_option("--om", om, "organisation model file or IRI (overrides the mission's <organization_model>)");
+  cmd.add_option("--om-path", omPath, "directory searched first for ontology files (repeatable)");
+}
+
 void addMissionOptions(CLI::App& cmd, MissionCliOptions& o) {
-  cmd.add_option("MISSION", o.mission, "mission XML file (TemPl format)")->required();
-  cmd.add_option("--om", o.om, "organisation model file or IRI (overrides the mission's <organization_model>)");
-  cmd.add_option("--om-path", o.omPath, "directory searched first for ontology files (repeatable)");
+  addMissionSourceOptions(cmd, o.mission, o.om, o.omPath);
   cmd.add_option("--distance-metric", o.metric,
                  "distance for lat/long locations: auto, great-circle, legacy-swapped-mercator (cartesian: auto)")
       ->capture_default_str();

@@ -26,6 +26,11 @@ struct MissionCliOptions {
   double minActivity = 0;           ///< --min-activity seconds (0: none; upstream used 1800)
 };
 
+/// Add MISSION, --om and --om-path to a subcommand, bound to the given fields. Every command that
+/// reads a mission (check, solve, verify, analyse, import-templ) registers them through this one
+/// function, so names and help texts cannot drift apart.
+void addMissionSourceOptions(CLI::App& cmd, std::string& mission, std::string& om, std::vector<std::string>& omPath);
+
 /// Add MISSION, --om, --om-path, --distance-metric and --min-activity to a subcommand.
 void addMissionOptions(CLI::App& cmd, MissionCliOptions& options);
 

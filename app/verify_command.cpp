@@ -9,15 +9,14 @@
 #include <memory>
 
 #include "app/command_registry.hpp"
+#include "app/mission_options.hpp"
 #include "cp/plan/plan_json.hpp"
 #include "cp/plan/verifier.hpp"
 
 namespace redplan::app {
 
 void addMissionSourceOptions(CLI::App& cmd, cp::MissionSource& source) {
-  cmd.add_option("MISSION", source.missionFile, "mission XML file")->required();
-  cmd.add_option("--om", source.om, "organisation model file or IRI (overrides the mission's)");
-  cmd.add_option("--om-path", source.omPath, "directory searched first for ontology files (repeatable)");
+  addMissionSourceOptions(cmd, source.missionFile, source.om, source.omPath);
 }
 
 std::optional<LoadedPlan> loadPlanAndMission(const std::string& command, const cp::MissionSource& source,
@@ -56,7 +55,8 @@ void addSemanticOverrideOptions(CLI::App& cmd, cp::SemanticOverrides& o) {
   cmd.add_option("--beta", o.beta, "weight of SAT (default -100)");
   cmd.add_option("--epsilon", o.epsilon, "weight of SAF (default -10)");
   cmd.add_option("--e-max", o.eMaxKwh, "E_max [kWh] (default: derived from the mission, docs/plan-format.md)");
-  cmd.add_option("--distance", o.distance, "distance metric: auto|euclidean|great-circle|legacy-swapped-mercator");
+  // --distance-metric is the spelling of check and solve; both are accepted.
+  cmd.add_option("--distance,--distance-metric", o.distance, "distance metric: auto|euclidean|great-circle|legacy-swapped-mercator");
   cmd.add_option("--leg-policy", o.legPolicy, "free|one-per-timepoint-slot");
 }
 
