@@ -253,6 +253,63 @@ TEST_SUITE("cp/plan") {
     expectOnly(verifyPlan(*mission, plan, plan.options), ViolationKind::RouteOrder);
   }
 
+  TEST_CASE("verifier: an available agent without a route stays at its start location") {
+    auto mission = loadTiny("two-sites-two-payloads");
+    Plan plan = loadTinyPlan("two-sites-two-payloads");
+    auto dropRoute = [](Plan& p, const std::string& agent) {
+      std::erase_if(p.agents, [&](const AgentRoute& r) { return r.agent == agent; });
+      for (auto& leg : p.legs) std::erase(leg.carried, agent);
+    };
+    SUBCASE("an agent that never leaves its start may omit its route") {
+      // a fourth Payload, named by the start requirement at the depot and used nowhere else
+      auto bigger = editedMission("relay-three-sites", [](MissionSpec& spec) {
+        for (auto& item : spec.pool)
+          if (item.model.find("Payload") != std::string::npos) item.count = 4;
+        for (auto& r : spec.requirements)
+          for (auto& res : r.resources)
+            if (r.id == 0 && res.model.find("Payload") != std::string::npos) res.minCount = 4;
+      });
+      Plan relay = loadTinyPlan("relay-three-sites");
+      req(relay, 0).agents.push_back("Payload#3");
+      const auto r = verifyPlan(*bigger, relay, relay.options);
+      INFO(kinds(r));
+      CHECK(r.valid());
+    }
+    SUBCASE("an agent without a route is not where a non-start requirement needs it") {
+      dropRoute(plan, "Payload#1");
+      const auto r = verifyPlan(*mission, plan, plan.options);
+      expectOnly(r, ViolationKind::Presence);
+      CHECK(r.violations.size() == 1);
+      CHECK(r.violations.front().message.find("Payload#1") != std::string::npos);
+    }
+  }
+
+  TEST_CASE("verifier: an agent no start requirement names is not available") {
+    // three SherpaTT in the pool, the start requirement names two: SherpaTT#2 exists but is not available
+    auto mission = editedMission("relay-three-sites", [](MissionSpec& spec) {
+      for (auto& item : spec.pool)
+        if (item.model.find("SherpaTT") != std::string::npos) item.count = 3;
+    });
+    Plan plan = loadTinyPlan("relay-three-sites");
+    REQUIRE(verifyPlan(*mission, plan, plan.options).valid());
+    SUBCASE("assigned without a route") {
+      req(plan, 3).agents.push_back("SherpaTT#2");
+      const auto r = verifyPlan(*mission, plan, plan.options);
+      INFO(kinds(r));
+      CHECK(r.count(ViolationKind::UnavailableAgent) == 1);
+      // it has no start location either, so it is nowhere: presence fails too, nothing else
+      CHECK(r.count(ViolationKind::UnavailableAgent) + r.count(ViolationKind::Presence) == r.violations.size());
+    }
+    SUBCASE("given a route") {
+      AgentRoute extra;
+      extra.agent = "SherpaTT#2";
+      extra.type = plan.agents.front().type;
+      extra.stays.push_back({"depot", 0.0, std::nullopt});
+      plan.agents.push_back(extra);
+      expectOnly(verifyPlan(*mission, plan, plan.options), ViolationKind::UnavailableAgent);
+    }
+  }
+
   TEST_CASE("verifier: every movement lies on a leg that lists the agent") {
     auto mission = loadTiny("one-rover-one-payload");
     Plan plan = loadTinyPlan("one-rover-one-payload");
