@@ -209,7 +209,7 @@ class Mission {
 
  private:
   Mission() = default;
-  friend class MissionBuilder;  // the validating builder in mission.cpp fills the fields once
+  friend class MissionBuilder;  // the validating builder (mission_builder.hpp) fills the fields once
 
   std::string name_;
   MissionSpec spec_;
