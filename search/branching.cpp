@@ -9,6 +9,7 @@
 #include <numeric>
 #include <vector>
 
+#include "search/branchers/flow_route_brancher.hpp"
 #include "search/branchers/route_brancher.hpp"
 
 namespace redplan::search {
@@ -87,7 +88,17 @@ void postMissionBranching(cp::MissionModel& model, const SearchOptions& opts, st
   for (bool mobile : {true, false}) {
     int n = 0;
     IntVarArgs pos = positionsAgentMajor(model, mobile, n);
-    if (n > 0) routeBranch(model, pos, n, layers, dist, locations);
+    if (n == 0) continue;
+    const auto& flowData = model.transportFlow().data;
+    if (!mobile && flowData) {
+      // Immobile routes: the transport flow's routes first (the same agent-major order).
+      IntVarArgs mob, imm;
+      BoolVarArgs bools;
+      model.transportFlowVars(mob, imm, bools);
+      flowRouteBranch(model, mob, pos, bools, flowData, dist);
+    } else {
+      routeBranch(model, pos, n, layers, dist, locations);
+    }
   }
   branch(model, model.times(), INT_VAR_NONE(), INT_VAL_MIN());
   branch(model, model.cost(), INT_VAL_MIN());

@@ -154,6 +154,18 @@ OptionSpec textOpt(RowHead h, Ref ref) {
   return s;
 }
 
+/// A flow.* row: after setting PlannerOptions::flow, copy it to ModelOptions::flow, which is
+/// what the model reads (the two stay equal whatever sets them through the table).
+OptionSpec mirrorFlow(OptionSpec s) {
+  auto set = s.set;
+  s.set = [set](PlannerOptions& o, std::string_view t) -> std::string {
+    std::string err = set(o, t);
+    o.model.flow = o.flow;
+    return err;
+  };
+  return s;
+}
+
 #define REDPLAN_REF(path) [](PlannerOptions& o) -> auto& { return o.path; }
 
 std::vector<OptionSpec> buildTable() {
@@ -197,19 +209,19 @@ std::vector<OptionSpec> buildTable() {
                           if (s == "model-default") return Branching::ModelDefault;
                           return std::nullopt;
                         }));
-  // flow
-  t.push_back(boolOpt({"flow.integral", "", "integral flows (false: LP relaxation only, a bound)", ""},
-                      REDPLAN_REF(flow.integral)));
-  t.push_back(boolOpt({"flow.fast-path", "", "successive shortest paths when exact", ""},
-                      REDPLAN_REF(flow.allowFastPath)));
-  t.push_back(boolOpt({"flow.explain", "", "explain infeasible transport", ""},
-                      REDPLAN_REF(flow.explain)));
-  t.push_back(intOpt({"flow.max-explanation-solves", "", "cap on MIP re-solves per explanation", ""},
-                     REDPLAN_REF(flow.maxExplanationSolves), 0, 1e6));
-  t.push_back(realOpt({"flow.lp-time-limit", "", "time limit per LP solve in seconds (0 = none)", ""},
-                      REDPLAN_REF(flow.limits.timeLimitSeconds), 0, 1e9));
-  t.push_back(intOpt({"flow.lp-iteration-limit", "", "simplex iterations per LP (0 = none)", ""},
-                     REDPLAN_REF(flow.limits.iterationLimit), 0, 1e9));
+  // flow: the model reads ModelOptions::flow; PlannerOptions::flow mirrors it (mirrorFlow).
+  t.push_back(mirrorFlow(boolOpt({"flow.integral", "", "integral flows (false: LP relaxation only, a bound)", ""},
+                                 REDPLAN_REF(flow.integral))));
+  t.push_back(mirrorFlow(boolOpt({"flow.fast-path", "", "successive shortest paths when exact", ""},
+                                 REDPLAN_REF(flow.allowFastPath))));
+  t.push_back(mirrorFlow(boolOpt({"flow.explain", "", "minimise explanations of infeasible transport (false: first sound set)", ""},
+                                 REDPLAN_REF(flow.explain))));
+  t.push_back(mirrorFlow(intOpt({"flow.max-explanation-solves", "", "cap on MIP re-solves per explanation", ""},
+                                REDPLAN_REF(flow.maxExplanationSolves), 0, 1e6)));
+  t.push_back(mirrorFlow(realOpt({"flow.lp-time-limit", "", "time limit per LP solve in seconds (0 = none)", ""},
+                                 REDPLAN_REF(flow.limits.timeLimitSeconds), 0, 1e9)));
+  t.push_back(mirrorFlow(intOpt({"flow.lp-iteration-limit", "", "simplex iterations per LP (0 = none)", ""},
+                                REDPLAN_REF(flow.limits.iterationLimit), 0, 1e9)));
   // model
   const std::string ru = so + "role-usage/";
   t.push_back(intOpt({"model.psi-mobile", "psi-mobile", "extra mobile agents per requirement beyond a minimal composition", ru + "mobile/bound-offset"},
@@ -245,6 +257,16 @@ std::vector<OptionSpec> buildTable() {
                           if (s == "visits") return cp::RouteFormulation::Visits;
                           return std::nullopt;
                         }));
+  t.push_back(choiceOpt({"model.flow-check", "flow-check", "transport flow check: off, leaves (mobile routes fixed) or lp (also the LP relaxation before)", ""},
+                        REDPLAN_REF(model.flowCheck), {"off", "leaves", "lp"},
+                        [](std::string_view s) -> std::optional<cp::FlowCheck> {
+                          if (s == "off") return cp::FlowCheck::Off;
+                          if (s == "leaves") return cp::FlowCheck::Leaves;
+                          if (s == "lp") return cp::FlowCheck::Lp;
+                          return std::nullopt;
+                        }));
+  t.push_back(boolOpt({"model.flow-nogoods", "", "learn nogoods from infeasible transport flows", ""},
+                      REDPLAN_REF(model.flowNogoods)));
   t.push_back(boolOpt({"model.symmetry-breaking", "", "lex-order interchangeable agents", ""},
                       REDPLAN_REF(model.symmetryBreaking)));
   t.push_back(intOpt({"model.horizon-max", "", "upper bound of every timepoint in seconds (0 = derived)", ""},

@@ -68,7 +68,9 @@ struct OutputOptions {
 /// The whole tree. The master seed is the only source of randomness of a run.
 struct PlannerOptions {
   SearchOptions search;    ///< engine, restarts, limits
-  flow::FlowOptions flow;  ///< exact transport flow (integrality, fast path, explanations, LP limits)
+  /// Exact transport flow (integrality, fast path, explanations, LP limits). The model reads
+  /// model.flow; the option table sets both, code that sets this directly must copy it there.
+  flow::FlowOptions flow;
   cp::ModelOptions model;  ///< model (formulation, ψ) and semantics shared with the verifier
   OutputOptions output;    ///< printing and files
   std::uint64_t seed = 1;  ///< master seed

@@ -41,12 +41,14 @@ MissionModel::MissionModel(std::shared_ptr<const ModelInstance> instance) : inst
   postCompositions();
   if (in.options.formulation == RouteFormulation::Visits) postRoutesVisits();
   else postRoutesLayered();
+  if (in.options.formulation == RouteFormulation::Layered) postTransportFlow();
   postModelConstraints();
   if (in.options.symmetryBreaking) postSymmetryBreaking();
   postCost();
 }
 
-MissionModel::MissionModel(MissionModel& other) : IntMinimizeSpace(other), instance_(other.instance_) {
+MissionModel::MissionModel(MissionModel& other)
+    : IntMinimizeSpace(other), instance_(other.instance_), transportFlow_(other.transportFlow_) {
   times_.update(*this, other.times_);
   gaps_.update(*this, other.gaps_);
   horizon_.update(*this, other.horizon_);

@@ -21,6 +21,7 @@
 
 #include "cp/model/model_instance.hpp"
 #include "cp/plan/plan.hpp"
+#include "propagators/flow_feasibility.hpp"
 
 namespace redplan::cp {
 
@@ -78,6 +79,14 @@ class MissionModel : public Gecode::IntMinimizeSpace {
   /// provides the tuned strategies).
   void branchDefault();
 
+  /// The transport flow check's shared pieces (data, nogood store, counters); data is null when
+  /// the check is off or there is nothing to carry (docs/model.md "Transport flow in the search").
+  [[nodiscard]] const propagators::FlowFeasibility::Shared& transportFlow() const { return transportFlow_; }
+  /// The check's variables in its data's order: mobile positions (mobile agents in index order,
+  /// agent-major), immobile positions (same), assignment booleans of immobile agents
+  /// (requirement-major).
+  void transportFlowVars(Gecode::IntVarArgs& mobile, Gecode::IntVarArgs& immobile, Gecode::BoolVarArgs& bools) const;
+
   /// Real-valued cost of a (solved) space from the cost variable.
   [[nodiscard]] double realCost() const;
 
@@ -89,6 +98,7 @@ class MissionModel : public Gecode::IntMinimizeSpace {
   void postModelConstraints();
   void postSymmetryBreaking();
   void postCost();
+  void postTransportFlow();  // cp/model/transport_flow_model.cpp
 
   std::shared_ptr<const ModelInstance> instance_;
   Gecode::IntVarArray times_;
@@ -106,6 +116,7 @@ class MissionModel : public Gecode::IntMinimizeSpace {
   Gecode::IntVar power_;
   Gecode::IntVar energyTerm_;
   Gecode::IntVar cost_;
+  propagators::FlowFeasibility::Shared transportFlow_;  // shared by every clone
 };
 
 /// The plan of a solved space (all decision variables assigned): times, assignments with

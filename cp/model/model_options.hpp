@@ -6,6 +6,7 @@
 #pragma once
 
 #include "cp/plan/semantic_options.hpp"
+#include "flow/multi_commodity_flow.hpp"
 
 namespace redplan::cp {
 
@@ -13,6 +14,14 @@ namespace redplan::cp {
 enum class RouteFormulation {
   Layered,  ///< one position variable per agent and timepoint layer (default, measured better)
   Visits,   ///< pairwise visit ordering with integer times (prototype, mobile-only, for comparison)
+};
+
+/// When the model checks that the immobile agents can be carried as a multi-commodity flow
+/// (propagators/flow_feasibility.hpp, docs/model.md "Transport flow in the search").
+enum class FlowCheck {
+  Off,     ///< only the per-leg aggregate capacity propagator
+  Leaves,  ///< exact flow once the mobile routes and the immobile assignments are fixed
+  Lp,      ///< Leaves, plus the LP relaxation at every node before that
 };
 
 /// Model options. A plain aggregate: the options table of search/ points into it.
@@ -26,6 +35,11 @@ struct ModelOptions {
   int safetyResolution = 100000; ///< SAF is an integer in [0, safetyResolution]
   int costResolution = 1000000;  ///< cost units per unit of the real-valued cost (docs/model.md)
   bool layerOrderFromTimes = false;  ///< reserved: search the timepoint order (not implemented: order fixed)
+  /// Refuse to post a model whose estimate (cp/model/model_size.hpp) exceeds this; 0 = no limit.
+  long long maxModelSize = 2000000;
+  FlowCheck flowCheck = FlowCheck::Leaves;  ///< transport flow check (docs/model.md)
+  bool flowNogoods = true;       ///< learn nogoods from infeasible flows (shared by all clones)
+  flow::FlowOptions flow;        ///< how the transport flow is solved (the flow.* options)
 };
 
 }  // namespace redplan::cp
