@@ -221,10 +221,8 @@ ExitCode runSolve(const SolveArgs& args) {
 
   CliObserver observer(o);
   auto result = search::solve(loaded.mission, o, &observer);
-  if (result.status == search::SolveStatus::ModelError) {
-    std::cerr << result.diagnostics.format();
-    return ExitCode::BadInput;
-  }
+  std::cerr << result.diagnostics.format();  // model errors, and why a model was not attempted
+  if (result.status == search::SolveStatus::ModelError) return ExitCode::BadInput;
   if (o.output.progress)
     std::cerr << fmt::format("E_max = {:.3f} kWh ({})\n", result.stats.eMaxKwh, result.stats.eMaxRule);
   if (!o.output.planFile.empty()) {

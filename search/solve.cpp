@@ -2,9 +2,12 @@
 // search::solve: instance -> root space with branching -> engine -> plans with status and bound.
 #include "search/solve.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 #include "cp/model/mission_model.hpp"
+#include "cp/model/model_size.hpp"
 #include "search/branching.hpp"
 
 namespace redplan::search {
@@ -64,6 +67,24 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
   const double res = instance.options.costResolution;
   result.stats.eMaxKwh = instance.eMaxKwh;
   result.stats.eMaxRule = instance.eMaxRule;
+  const SourcePos where{mission->sourceFile(), 0, 0};
+  if (instance.requirements.empty()) {
+    // Nothing to decide: a plan would be empty and its SAT undefined (0 of 0), so say so.
+    result.diagnostics.error(where, "the mission has no requirements: there is nothing to plan");
+    result.status = SolveStatus::ModelError;
+    return result;
+  }
+  if (const auto size = cp::estimateModelSize(instance);
+      options.model.maxModelSize > 0 && size.total() > options.model.maxModelSize) {
+    // Posting such a model alone takes minutes and gigabytes; refuse it as a limit, not an error.
+    result.diagnostics.warning(where, fmt::format("not solved: the layered model would need {} (total {} above "
+                                                  "model.max-size = {})",
+                                                  cp::describe(size, instance), size.total(),
+                                                  options.model.maxModelSize));
+    result.stats.modelSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    result.status = SolveStatus::LimitReached;
+    return result;
+  }
 
   cp::MissionModel root(built.instance);
   postMissionBranching(root, options.search, options.seed);

@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Every mission file of the corpus gets a clear answer from `redplan solve` (the project's bar):
+// a verified plan (exit 0), a proof of infeasibility (exit 1, plan file status "infeasible"), a
+// precise error (exit 2, `file...: error: ...` on stderr, no plan file) or a limit without plan
+// (exit 3, plan file status "unknown", and stderr says why when the model was not attempted).
+// Never a crash, an internal error or a run far beyond its time limit. Skips loudly without the
+// corpus.
+#include <doctest/doctest.h>
+
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "test_paths.hpp"
+
+namespace fs = std::filesystem;
+using redplan::test::kCorpusDir;
+using redplan::test::kRedplanExe;
+
+namespace {
+
+struct Answer {
+  int code = -1;
+  std::string err;
+  double seconds = 0;
+};
+
+fs::path scratch(const std::string& name) {
+  return fs::temp_directory_path() / ("redplan_corpus_answers_" + std::to_string(getpid()) + "_" + name);
+}
+
+Answer run(const std::string& args) {
+  const fs::path errFile = scratch("stderr.txt");
+  const std::string cmd = kRedplanExe.string() + " " + args + " >/dev/null 2>" + errFile.string();
+  const auto t0 = std::chrono::steady_clock::now();
+  const int status = std::system(cmd.c_str());
+  Answer a;
+  a.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  a.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(errFile);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  a.err = ss.str();
+  fs::remove(errFile);
+  return a;
+}
+
+/// Mission files: every .xml under the corpus that is not a planner configuration.
+std::vector<fs::path> corpusMissions() {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::recursive_directory_iterator(kCorpusDir / "templ")) {
+    if (!e.is_regular_file() || e.path().extension() != ".xml") continue;
+    const std::string name = e.path().filename().string();
+    if (name.find("config") != std::string::npos) continue;
+    files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+}  // namespace
+
+TEST_SUITE("app") {
+TEST_CASE("corpus answers: every corpus mission file gets a plan, a proof of infeasibility, a precise error or a limit") {
+  if (!redplan::test::corpusAvailable()) {
+    MESSAGE("SKIPPED: corpus not found at " << kCorpusDir);
+    return;
+  }
+  constexpr double kLimit = 0.5;
+  const auto files = corpusMissions();
+  CHECK(files.size() >= 50);
+  int counts[4] = {0, 0, 0, 0};
+  for (const auto& f : files) {
+    CAPTURE(f.string());
+    const fs::path plan = scratch("plan.json");
+    fs::remove(plan);
+    const auto a = run("solve \"" + f.string() + "\" --time-limit " + std::to_string(kLimit) + " --out " + plan.string());
+    INFO("exit " << a.code << ", stderr:\n" << a.err);
+    REQUIRE(a.code >= 0);
+    REQUIRE(a.code <= 3);  // 4 would be an internal error, -1 a signal
+    ++counts[a.code];
+    // limit plus model loading; a hang or a model that ignores the limit would blow this up
+    CHECK(a.seconds < kLimit + 20.0);
+    if (a.code == 2) {
+      CHECK_FALSE(fs::exists(plan));
+      CHECK(a.err.find(": error: ") != std::string::npos);
+      continue;
+    }
+    REQUIRE(fs::exists(plan));
+    std::ifstream in(plan);
+    const auto j = nlohmann::json::parse(in);
+    const std::string status = j.at("status");
+    if (a.code == 0) {
+      CHECK((status == "optimal" || status == "feasible"));
+      const auto v = run("verify -q \"" + f.string() + "\" " + plan.string());
+      CHECK(v.code == 0);
+    } else if (a.code == 1) {
+      CHECK(status == "infeasible");
+    } else {
+      CHECK(status == "unknown");
+    }
+    fs::remove(plan);
+  }
+  MESSAGE(files.size() << " corpus mission files: " << counts[0] << " plans, " << counts[1] << " infeasible, "
+                       << counts[2] << " errors, " << counts[3] << " limits without plan");
+  CHECK(counts[0] >= 20);  // the README's solvable missions at least
+}
+}
