@@ -179,8 +179,7 @@ bool immobileRoutesCarried(const FlowCheckData& d, const std::vector<int>& mobil
 FlowFeasibility::FlowFeasibility(Home home, ViewArray<IntView>& mobile, ViewArray<IntView>& immobile,
                                  ViewArray<BoolView>& bools, Shared shared)
     : Propagator(home), mobile_(mobile), immobile_(immobile), bools_(bools), shared_(std::move(shared)) {
-  const PropCond pc = shared_.mode == FlowCheckMode::Lp ? Int::PC_INT_DOM : Int::PC_INT_VAL;
-  mobile_.subscribe(home, *this, pc);
+  mobile_.subscribe(home, *this, Int::PC_INT_VAL);
   immobile_.subscribe(home, *this, Int::PC_INT_VAL);
   bools_.subscribe(home, *this, Int::PC_BOOL_VAL);
   home.notice(*this, AP_DISPOSE);
@@ -200,14 +199,14 @@ PropCost FlowFeasibility::cost(const Space&, const ModEventDelta&) const {
 }
 
 void FlowFeasibility::reschedule(Space& home) {
-  mobile_.reschedule(home, *this, shared_.mode == FlowCheckMode::Lp ? Int::PC_INT_DOM : Int::PC_INT_VAL);
+  mobile_.reschedule(home, *this, Int::PC_INT_VAL);
   immobile_.reschedule(home, *this, Int::PC_INT_VAL);
   bools_.reschedule(home, *this, Int::PC_BOOL_VAL);
 }
 
 std::size_t FlowFeasibility::dispose(Space& home) {
   home.ignore(*this, AP_DISPOSE);
-  mobile_.cancel(home, *this, shared_.mode == FlowCheckMode::Lp ? Int::PC_INT_DOM : Int::PC_INT_VAL);
+  mobile_.cancel(home, *this, Int::PC_INT_VAL);
   immobile_.cancel(home, *this, Int::PC_INT_VAL);
   bools_.cancel(home, *this, Int::PC_BOOL_VAL);
   shared_.~Shared();
@@ -253,7 +252,10 @@ ExecStatus FlowFeasibility::propagate(Space& home, const ModEventDelta&) {
   const bool mobileFixed = mobile_.assigned();
   const bool boolsFixed = bools_.assigned();
   const bool exact = mobileFixed && boolsFixed;
-  if (!exact && shared_.mode != FlowCheckMode::Lp) return ES_FIX;
+  // The LP check waits for the assignments (before them the waypoints are mostly unknown and the
+  // relaxation almost never fails) and runs when a mobile position gets fixed (measured: at every
+  // domain change it costs more than it saves).
+  if (!exact && (shared_.mode != FlowCheckMode::Lp || !boolsFixed)) return ES_FIX;
   if (exact && witness_) {
     // The last exact answer still stands while its routes lie in the domains (mobile routes and
     // assignments cannot change below the node that computed it).
@@ -289,7 +291,7 @@ ExecStatus FlowFeasibility::propagate(Space& home, const ModEventDelta&) {
           }
   }
   if (shared_.stats) (exact ? shared_.stats->checks : shared_.stats->lpChecks).fetch_add(1);
-  const TransportFlow f = solveTransportFlow(d, caps, waypoints, !exact);
+  const TransportFlow f = solveTransportFlow(d, caps, waypoints, false);
   if (f.status == flow::FlowStatus::Infeasible) {
     if (shared_.stats) shared_.stats->failures.fetch_add(1);
     learn(f);

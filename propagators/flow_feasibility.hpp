@@ -44,7 +44,7 @@ namespace redplan::propagators {
 enum class FlowCheckMode {
   Off,     ///< never (only the per-leg aggregate, propagators/transport_capacity.hpp)
   Leaves,  ///< exact integral flow once every mobile position and immobile assignment is fixed
-  Lp,      ///< Leaves, plus the LP relaxation at every other node
+  Lp,      ///< Leaves, plus the LP relaxation once the assignments are fixed (at mobile fixings)
 };
 
 /// The plain tables the check needs (no mission types). Mobile agents m in [0, M), immobile

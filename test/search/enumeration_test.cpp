@@ -2,12 +2,15 @@
 // Issue 5: on generated tiny missions (fixed seeds) the optimum search::solve proves equals the
 // optimum of an exhaustive enumeration that shares no code with the Gecode model
 // (exhaustive_enumerator.hpp), under the restriction the solver documents (docs/model.md).
+// Issue 6: the same optimum with every transport flow check (model.flow-check off, leaves, lp).
 #include <doctest/doctest.h>
 
 #include <chrono>
 #include <cmath>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cp/mission/mission_reader.hpp"
 #include "cp/plan/verifier.hpp"
@@ -51,6 +54,15 @@ TEST_CASE("enumeration: the proved optimum equals the exhaustive optimum on gene
     options.search.timeLimitSeconds = 60;
     const auto solved = search::solve(loaded.mission, options);
     INFO(solved.diagnostics.format());
+    // The other flow-check modes, compared with the enumeration below like the default one.
+    std::vector<std::pair<const char*, search::SolveResult>> others;
+    for (auto [name, mode] : {std::pair{"off", cp::FlowCheck::Off}, std::pair{"leaves", cp::FlowCheck::Leaves},
+                              std::pair{"lp", cp::FlowCheck::Lp}}) {
+      if (mode == options.model.flowCheck) continue;
+      search::PlannerOptions o = options;
+      o.model.flowCheck = mode;
+      others.emplace_back(name, search::solve(loaded.mission, o));
+    }
 
     test::ExhaustiveEnumerator enumerator(mission, tiny.timeline, solved.best ? solved.best->options : cp::SemanticOptions{});
     const auto reference = enumerator.run();
@@ -65,6 +77,10 @@ TEST_CASE("enumeration: the proved optimum equals the exhaustive optimum on gene
       ++infeasible;
       CHECK((solved.status == search::SolveStatus::Infeasible));
       CHECK_FALSE(solved.best);
+      for (const auto& [name, other] : others) {
+        INFO("flow-check ", std::string(name));
+        CHECK((other.status == search::SolveStatus::Infeasible));
+      }
       continue;
     }
     ++feasible;
@@ -79,6 +95,15 @@ TEST_CASE("enumeration: the proved optimum equals the exhaustive optimum on gene
     CHECK(report.valid());
     CHECK(std::abs(report.score.cost - *reference.optimum) <= 1e-4);
     CHECK(std::abs(solved.best->cost.cost - *reference.optimum) <= 1e-4);
+    for (const auto& [name, other] : others) {
+      INFO("flow-check ", std::string(name));
+      REQUIRE((other.status == search::SolveStatus::Optimal));
+      REQUIRE(other.best);
+      const auto otherReport = cp::verifyPlan(mission, *other.best, other.best->options);
+      INFO(violations(otherReport));
+      CHECK(otherReport.valid());
+      CHECK(std::abs(otherReport.score.cost - *reference.optimum) <= 1e-4);
+    }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   MESSAGE(kMissions, " generated missions (seeds ", kFirstSeed, "..", kFirstSeed + kMissions - 1, "): ", feasible,
