@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "cp/model/cost_bounds.hpp"
 #include "propagators/composition_support.hpp"
 #include "propagators/energy_bound.hpp"
 #include "propagators/leg_timing.hpp"
@@ -443,7 +444,9 @@ void MissionModel::postCost() {
   const double res = in.options.costResolution;
   const double scale = std::abs(sem.alpha) * res / (3.6e6 * std::max(1e-12, in.eMaxKwh));
   energyTerm_ = IntVar(*this, 0, Int::Limits::max);
-  propagators::energyBound(*this, used_, horizon_, energyTerm_, watts, scale);
+  // Horizon and power lower bounds (cp/model/cost_bounds.hpp) make the energy term bite early.
+  IntVar powerFloor = postCostBounds(*this);
+  propagators::energyBound(*this, used_, horizon_, energyTerm_, watts, scale, powerFloor);
   // cost = sign(alpha) * e + sum_r bcoef * sat_r + ecoef * SAF  (units of 1/costResolution)
   const int bcoef = R > 0 ? static_cast<int>(std::lround(sem.beta * res / R)) : 0;
   const int ecoef = static_cast<int>(std::lround(sem.epsilon * res / K));
