@@ -5,6 +5,7 @@
 // exactly when brute force finds none. Plus hand-made cases for a forced transfer, a class
 // limit, docking, and sizes that fit the aggregate capacity but do not pack.
 #include <doctest/doctest.h>
+#include <fmt/format.h>
 
 #include <functional>
 #include <random>
@@ -34,10 +35,10 @@ std::shared_ptr<const ModelInstance> makeInstance(const Spec& s) {
   const int P = static_cast<int>(s.payloadDemand.size());
   in.limitClasses.push_back("bulky");
   if (!s.dock.empty())
-    for (int p = 0; p < P; ++p) in.limitClasses.push_back("docking:" + std::to_string(p));
+    for (int p = 0; p < P; ++p) in.limitClasses.push_back(fmt::format("docking:{}", p));
   for (int c = 0; c < C; ++c) {
     ModelAgentType t;
-    t.name = t.iri = "Carrier" + std::to_string(c);
+    t.name = t.iri = fmt::format("Carrier{}", c);
     t.mobile = true;
     t.velocity = 1.0;
     t.capacity = s.carrierCapacity[static_cast<std::size_t>(c)];
@@ -51,7 +52,7 @@ std::shared_ptr<const ModelInstance> makeInstance(const Spec& s) {
   }
   for (int p = 0; p < P; ++p) {
     ModelAgentType t;
-    t.name = t.iri = "Payload" + std::to_string(p);
+    t.name = t.iri = fmt::format("Payload{}", p);
     t.demand = s.payloadDemand[static_cast<std::size_t>(p)];
     t.limitCapacity.push_back(0);
     t.limitMember.push_back(s.payloadBulky[static_cast<std::size_t>(p)] ? 1 : 0);
@@ -61,18 +62,47 @@ std::shared_ptr<const ModelInstance> makeInstance(const Spec& s) {
     }
     in.types.push_back(t);
   }
-  for (std::size_t a = 0; a < s.agentType.size(); ++a) in.agents.push_back({"a" + std::to_string(a), s.agentType[a], 0});
-  for (int l = 0; l < s.locations; ++l) in.locations.push_back("l" + std::to_string(l));
+  for (std::size_t a = 0; a < s.agentType.size(); ++a) in.agents.push_back({fmt::format("a{}", a), s.agentType[a], 0});
+  for (int l = 0; l < s.locations; ++l) in.locations.push_back(fmt::format("l{}", l));
   in.distance.assign(static_cast<std::size_t>(s.locations), std::vector<double>(static_cast<std::size_t>(s.locations), 10.0));
   for (int k = 0; k < s.layers; ++k) {
-    in.timepoints.push_back("t" + std::to_string(k));
+    in.timepoints.push_back(fmt::format("t{}", k));
     in.layerOrder.push_back(k);
   }
   return std::make_shared<const ModelInstance>(std::move(in));
 }
 
+/// Independent of the implementation: every move of an immobile agent on a carrier making the same
+/// move whose type may take it (non-zero limit for each of its classes), and per carrier and gap
+/// the riders' demand within capacity and each class within the carrier's limit.
+bool respects(const ModelInstance& in, const std::vector<std::vector<int>>& pos, const std::vector<std::vector<int>>& table) {
+  const int A = static_cast<int>(in.agents.size());
+  const int K = static_cast<int>(in.layerOrder.size());
+  auto ty = [&](int a) -> const ModelAgentType& { return in.types[static_cast<std::size_t>(in.agents[static_cast<std::size_t>(a)].type)]; };
+  for (int k = 0; k + 1 < K; ++k)
+    for (int c = 0; c < A; ++c) {
+      if (!ty(c).mobile) continue;
+      int load = 0;
+      std::vector<int> perClass(in.limitClasses.size(), 0);
+      for (int a = 0; a < A; ++a) {
+        if (table[a][k] != c) continue;
+        if (pos[c][k] != pos[a][k] || pos[c][k + 1] != pos[a][k + 1] || pos[a][k] == pos[a][k + 1]) return false;
+        load += std::max(1, ty(a).demand);
+        for (std::size_t d = 0; d < perClass.size(); ++d)
+          if (ty(a).limitMember[d]) {
+            if (ty(c).limitCapacity[d] == 0) return false;  // cannot dock / class not carried
+            ++perClass[d];
+          }
+      }
+      if (load > ty(c).capacity) return false;
+      for (std::size_t d = 0; d < perClass.size(); ++d)
+        if (perClass[d] > ty(c).limitCapacity[d]) return false;
+    }
+  return true;
+}
+
 /// Minimum transfers over every assignment of a carrier (making the same move) to every move of
-/// every immobile agent that assignmentRespectsLimits accepts; -1 if none.
+/// every immobile agent that respects() accepts; -1 if none.
 int bruteForce(const ModelInstance& in, const std::vector<std::vector<int>>& pos) {
   const int A = static_cast<int>(in.agents.size());
   const int K = static_cast<int>(in.layerOrder.size());
@@ -85,8 +115,18 @@ int bruteForce(const ModelInstance& in, const std::vector<std::vector<int>>& pos
   int best = -1;
   std::function<void(std::size_t)> rec = [&](std::size_t m) {
     if (m == moves.size()) {
-      if (!assignmentRespectsLimits(in, pos, table)) return;
-      const int t = countTransfers(table);
+      const bool ok = respects(in, pos, table);
+      CHECK(assignmentRespectsLimits(in, pos, table) == ok);
+      if (!ok) return;
+      int t = 0;  // transfers, counted here again
+      for (const auto& row : table) {
+        int last = -1;
+        for (int c : row)
+          if (c >= 0) {
+            t += last >= 0 && c != last ? 1 : 0;
+            last = c;
+          }
+      }
       if (best < 0 || t < best) best = t;
       return;
     }
@@ -165,7 +205,10 @@ TEST_SUITE("cp/model") {
         continue;
       }
       REQUIRE(got.status == CarrierAssignmentStatus::Assigned);
-      CHECK(assignmentRespectsLimits(*in, pos, got.carrierOf));
+      CHECK(respects(*in, pos, got.carrierOf));
+      for (std::size_t a = 0; a < pos.size(); ++a)  // every move of a payload is carried
+        for (int k = 0; k + 1 < s.layers; ++k)
+          if (a >= static_cast<std::size_t>(carriers) && pos[a][k] != pos[a][k + 1]) CHECK(got.carrierOf[a][k] >= 0);
       CHECK(got.transfers == countTransfers(got.carrierOf));
       CHECK(got.transfers == expected);
       ++assigned;
