@@ -4,6 +4,7 @@
 #include "propagators/flow_feasibility.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 #include "propagators/argument_error.hpp"
 
@@ -174,6 +175,13 @@ bool immobileRoutesCarried(const FlowCheckData& d, const std::vector<int>& mobil
   return true;
 }
 
+std::vector<int> flowAnswerKey(const std::vector<int>& mobile, const std::vector<int>& waypoints) {
+  std::vector<int> key = mobile;
+  key.push_back(-2);  // separator
+  key.insert(key.end(), waypoints.begin(), waypoints.end());
+  return key;
+}
+
 // ---------------------------------------------------------------------------------------------
 
 FlowFeasibility::FlowFeasibility(Home home, ViewArray<IntView>& mobile, ViewArray<IntView>& immobile,
@@ -274,8 +282,9 @@ ExecStatus FlowFeasibility::propagate(Space& home, const ModEventDelta&) {
   if (conflict) return ES_FAILED;  // a fixed position contradicts a served requirement or the start
   LegCapacities caps = zeroCapacities(d);
   const int K = d.layers, L = d.locations;
+  std::vector<int> mobile;
   if (exact) {
-    std::vector<int> mobile(static_cast<std::size_t>(mobile_.size()));
+    mobile.resize(static_cast<std::size_t>(mobile_.size()));
     for (int p = 0; p < mobile_.size(); ++p) mobile[static_cast<std::size_t>(p)] = mobile_[p].val();
     caps = legCapacities(d, mobile);
   } else {
@@ -291,7 +300,11 @@ ExecStatus FlowFeasibility::propagate(Space& home, const ModEventDelta&) {
           }
   }
   if (shared_.stats) (exact ? shared_.stats->checks : shared_.stats->lpChecks).fetch_add(1);
+  const auto started = std::chrono::steady_clock::now();
   const TransportFlow f = solveTransportFlow(d, caps, waypoints, false);
+  if (shared_.stats)
+    shared_.stats->nanoseconds.fetch_add(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - started).count());
   if (f.status == flow::FlowStatus::Infeasible) {
     if (shared_.stats) shared_.stats->failures.fetch_add(1);
     learn(f);
@@ -299,6 +312,7 @@ ExecStatus FlowFeasibility::propagate(Space& home, const ModEventDelta&) {
   }
   if (exact && f.status == flow::FlowStatus::Optimal && !f.routes.empty()) {
     witness_ = std::make_shared<const std::vector<int>>(f.routes);
+    if (shared_.cache) shared_.cache->store(flowAnswerKey(mobile, waypoints), witness_);
     if (immobile_.assigned()) return home.ES_SUBSUMED(*this);
   }
   return ES_FIX;

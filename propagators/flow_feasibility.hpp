@@ -33,6 +33,7 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "flow/multi_commodity_flow.hpp"
@@ -109,7 +110,35 @@ struct FlowCheckStats {
   std::atomic<std::int64_t> checks{0};    ///< exact flow solves
   std::atomic<std::int64_t> lpChecks{0};  ///< relaxation solves
   std::atomic<std::int64_t> failures{0};  ///< nodes failed by a flow check
+  std::atomic<std::int64_t> nanoseconds{0};  ///< wall time spent in flow solves (checks and suggestions)
+  std::atomic<std::int64_t> suggestions{0};  ///< flow solves of the route brancher (cache misses)
 };
+
+/// The last exact answer (its inputs and routes), so that the brancher reuses what the
+/// propagator just computed on the same node instead of solving again. A pure function of its
+/// key, so whichever clone filled it, a hit returns what a fresh solve would.
+class FlowAnswerCache {
+ public:
+  /// Routes for `key` if it is the cached one.
+  [[nodiscard]] std::shared_ptr<const std::vector<int>> find(const std::vector<int>& key) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return key == key_ ? routes_ : nullptr;
+  }
+  /// Remember routes for key.
+  void store(std::vector<int> key, std::shared_ptr<const std::vector<int>> routes) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    key_ = std::move(key);
+    routes_ = std::move(routes);
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<int> key_;
+  std::shared_ptr<const std::vector<int>> routes_;
+};
+
+/// The cache key of an exact check: mobile positions, then waypoints.
+[[nodiscard]] std::vector<int> flowAnswerKey(const std::vector<int>& mobile, const std::vector<int>& waypoints);
 
 /// The propagator. Views: mobile positions (M x layers), immobile positions (I x layers), the
 /// assignment booleans (data.bool*).
@@ -121,6 +150,7 @@ class FlowFeasibility : public Gecode::Propagator {
     std::shared_ptr<NogoodStore> nogoods;
     std::shared_ptr<FlowCheckStats> stats;
     FlowCheckMode mode = FlowCheckMode::Leaves;
+    std::shared_ptr<FlowAnswerCache> cache;  ///< last exact answer for the brancher (may be null)
   };
   static Gecode::ExecStatus post(Gecode::Home home, Gecode::ViewArray<Gecode::Int::IntView>& mobile,
                                  Gecode::ViewArray<Gecode::Int::IntView>& immobile,

@@ -89,13 +89,12 @@ void postMissionBranching(cp::MissionModel& model, const SearchOptions& opts, st
     int n = 0;
     IntVarArgs pos = positionsAgentMajor(model, mobile, n);
     if (n == 0) continue;
-    const auto& flowData = model.transportFlow().data;
-    if (!mobile && flowData) {
+    if (!mobile && model.transportFlow().data) {
       // Immobile routes: the transport flow's routes first (the same agent-major order).
       IntVarArgs mob, imm;
       BoolVarArgs bools;
       model.transportFlowVars(mob, imm, bools);
-      flowRouteBranch(model, mob, pos, bools, flowData, dist);
+      flowRouteBranch(model, mob, pos, bools, model.transportFlow(), dist);
     } else {
       routeBranch(model, pos, n, layers, dist, locations);
     }

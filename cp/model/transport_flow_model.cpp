@@ -73,6 +73,7 @@ void MissionModel::postTransportFlow() {
   transportFlow_.mode = in.options.flowCheck == FlowCheck::Lp ? propagators::FlowCheckMode::Lp
                                                                : propagators::FlowCheckMode::Leaves;
   transportFlow_.stats = std::make_shared<propagators::FlowCheckStats>();
+  transportFlow_.cache = std::make_shared<propagators::FlowAnswerCache>();
   if (in.options.flowNogoods) transportFlow_.nogoods = std::make_shared<propagators::NogoodStore>();
   IntVarArgs mobile, immobile;
   BoolVarArgs bools;

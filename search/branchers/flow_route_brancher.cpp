@@ -4,6 +4,7 @@
 // assignments it was computed from are fixed below the node that computed it).
 #include "search/branchers/flow_route_brancher.hpp"
 
+#include <chrono>
 #include <limits>
 
 namespace redplan::search {
@@ -27,15 +28,15 @@ class FlowRouteBrancher : public Gecode::Brancher {
   };
 
   FlowRouteBrancher(Gecode::Home home, Gecode::ViewArray<IntView>& mobile, Gecode::ViewArray<IntView>& immobile,
-                    Gecode::ViewArray<BoolView>& bools, std::shared_ptr<const propagators::FlowCheckData> data,
+                    Gecode::ViewArray<BoolView>& bools, propagators::FlowFeasibility::Shared shared,
                     std::shared_ptr<const std::vector<int>> distance)
-      : Gecode::Brancher(home), mobile_(mobile), immobile_(immobile), bools_(bools), data_(std::move(data)),
+      : Gecode::Brancher(home), mobile_(mobile), immobile_(immobile), bools_(bools), shared_(std::move(shared)),
         distance_(std::move(distance)) {
     home.notice(*this, Gecode::AP_DISPOSE);
   }
 
   FlowRouteBrancher(Gecode::Space& home, FlowRouteBrancher& b)
-      : Gecode::Brancher(home, b), data_(b.data_), distance_(b.distance_), suggestion_(b.suggestion_) {
+      : Gecode::Brancher(home, b), shared_(b.shared_), distance_(b.distance_), suggestion_(b.suggestion_) {
     mobile_.update(home, b.mobile_);
     immobile_.update(home, b.immobile_);
     bools_.update(home, b.bools_);
@@ -45,7 +46,7 @@ class FlowRouteBrancher : public Gecode::Brancher {
 
   std::size_t dispose(Gecode::Space& home) override {
     home.ignore(*this, Gecode::AP_DISPOSE);
-    data_.~shared_ptr();
+    shared_.~Shared();
     distance_.~shared_ptr();
     suggestion_.~shared_ptr();
     (void)Gecode::Brancher::dispose(home);
@@ -80,7 +81,7 @@ class FlowRouteBrancher : public Gecode::Brancher {
 
   void print(const Gecode::Space&, const Gecode::Choice& c, unsigned int a, std::ostream& o) const override {
     const auto& pv = static_cast<const PosVal&>(c);
-    const int K = data_->layers;
+    const int K = shared_.data->layers;
     o << "immobile position[" << pv.pos / K << "," << pv.pos % K << "] " << (a == 0 ? "=" : "!=") << " " << pv.val;
   }
 
@@ -100,7 +101,7 @@ class FlowRouteBrancher : public Gecode::Brancher {
       suggestion_.reset();
     }
     if (!mobile_.assigned() || !bools_.assigned()) return;
-    const auto& d = *data_;
+    const auto& d = *shared_.data;
     std::vector<int> mobile(static_cast<std::size_t>(mobile_.size())), immobile(static_cast<std::size_t>(immobile_.size()), -1);
     for (int p = 0; p < mobile_.size(); ++p) mobile[static_cast<std::size_t>(p)] = mobile_[p].val();
     for (int p = 0; p < immobile_.size(); ++p)
@@ -110,15 +111,28 @@ class FlowRouteBrancher : public Gecode::Brancher {
     bool conflict = false;
     const auto w = propagators::flowWaypoints(d, immobile, assigned, conflict);
     if (conflict) return;
+    std::vector<int> key = propagators::flowAnswerKey(mobile, w);
+    if (shared_.cache) {
+      suggestion_ = shared_.cache->find(key);
+      if (suggestion_) return;  // the propagator solved this very node
+    }
+    const auto started = std::chrono::steady_clock::now();
     auto f = propagators::solveTransportFlow(d, propagators::legCapacities(d, mobile), w, false);
-    if (f.status == flow::FlowStatus::Optimal && !f.routes.empty())
+    if (shared_.stats) {
+      shared_.stats->suggestions.fetch_add(1);
+      shared_.stats->nanoseconds.fetch_add(
+          std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - started).count());
+    }
+    if (f.status == flow::FlowStatus::Optimal && !f.routes.empty()) {
       suggestion_ = std::make_shared<const std::vector<int>>(std::move(f.routes));
+      if (shared_.cache) shared_.cache->store(std::move(key), suggestion_);
+    }
   }
 
   /// The route brancher's order: stay, else the nearest location, else the smallest value.
   int fallbackValue(int i) const {
     const IntView& x = immobile_[i];
-    const int K = data_->layers, L = data_->locations;
+    const int K = shared_.data->layers, L = shared_.data->locations;
     if (i % K == 0 || !immobile_[i - 1].assigned()) return x.min();
     const int prev = immobile_[i - 1].val();
     if (x.in(prev)) return prev;
@@ -138,7 +152,7 @@ class FlowRouteBrancher : public Gecode::Brancher {
 
   Gecode::ViewArray<IntView> mobile_, immobile_;
   Gecode::ViewArray<BoolView> bools_;
-  std::shared_ptr<const propagators::FlowCheckData> data_;
+  propagators::FlowFeasibility::Shared shared_;
   std::shared_ptr<const std::vector<int>> distance_;
   std::shared_ptr<const std::vector<int>> suggestion_;
 };
@@ -146,8 +160,9 @@ class FlowRouteBrancher : public Gecode::Brancher {
 }  // namespace
 
 void flowRouteBranch(Gecode::Home home, const Gecode::IntVarArgs& mobile, const Gecode::IntVarArgs& immobile,
-                     const Gecode::BoolVarArgs& bools, std::shared_ptr<const propagators::FlowCheckData> data,
+                     const Gecode::BoolVarArgs& bools, const propagators::FlowFeasibility::Shared& shared,
                      const std::vector<int>& distance) {
+  const auto& data = shared.data;
   if (!data || immobile.size() != data->immobileCount() * data->layers ||
       mobile.size() != data->mobileCount() * data->layers || bools.size() != static_cast<int>(data->boolAgent.size()) ||
       static_cast<int>(distance.size()) != data->locations * data->locations)
@@ -155,7 +170,7 @@ void flowRouteBranch(Gecode::Home home, const Gecode::IntVarArgs& mobile, const 
   if (home.failed()) return;
   Gecode::ViewArray<IntView> m(home, mobile), i(home, immobile);
   Gecode::ViewArray<BoolView> b(home, bools);
-  (void)new (home) FlowRouteBrancher(home, m, i, b, std::move(data), std::make_shared<const std::vector<int>>(distance));
+  (void)new (home) FlowRouteBrancher(home, m, i, b, shared, std::make_shared<const std::vector<int>>(distance));
 }
 
 }  // namespace redplan::search

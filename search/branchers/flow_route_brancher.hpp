@@ -18,10 +18,11 @@
 namespace redplan::search {
 
 /// Post the brancher on `immobile` (I x layers, agent-major, as in `data`), reading `mobile`
-/// (M x layers) and `bools` (data.bool*) to compute the flow; `distance` is locations x
-/// locations, row-major (for the fallback order).
+/// (M x layers) and `bools` (data.bool*) to compute the flow; `shared` is the model's flow check
+/// (its data; its answer cache and counters when set); `distance` is locations x locations,
+/// row-major (for the fallback order).
 void flowRouteBranch(Gecode::Home home, const Gecode::IntVarArgs& mobile, const Gecode::IntVarArgs& immobile,
-                     const Gecode::BoolVarArgs& bools, std::shared_ptr<const propagators::FlowCheckData> data,
+                     const Gecode::BoolVarArgs& bools, const propagators::FlowFeasibility::Shared& shared,
                      const std::vector<int>& distance);
 
 }  // namespace redplan::search
