@@ -7,9 +7,14 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
+#include <tuple>
 
 namespace redplan::cp {
 namespace {
+
+/// Layers of a position table (rows of equal length).
+int layersOf(const std::vector<std::vector<int>>& pos) { return pos.empty() ? 0 : static_cast<int>(pos.front().size()); }
 
 int sizeOf(const ModelAgentType& t) { return std::max(1, t.demand); }
 
@@ -28,7 +33,7 @@ struct Group {
 
 std::vector<Group> groupLegs(const ModelInstance& in, const std::vector<std::vector<int>>& pos) {
   const int A = static_cast<int>(in.agents.size());
-  const int K = static_cast<int>(in.layerOrder.size());
+  const int K = layersOf(pos);
   const int L = static_cast<int>(in.locations.size());
   std::vector<Group> out;
   for (int k = 0; k + 1 < K; ++k) {
@@ -58,9 +63,18 @@ bool canRide(const ModelInstance& in, int carriedType, int carrierType) {
   return true;
 }
 
-CarrierNetwork buildCarrierNetwork(const ModelInstance& in, const std::vector<std::vector<int>>& positions) {
+namespace {
+
+/// Group legs are identified by layer gap and from/to.
+using GroupKey = std::tuple<int, int, int>;
+
+CarrierNetwork buildNetwork(const ModelInstance& in, const std::vector<std::vector<int>>& positions,
+                            const std::set<GroupKey>& excluded) {
   CarrierNetwork out;
-  const auto groups = groupLegs(in, positions);
+  auto groups = groupLegs(in, positions);
+  // Excluded group legs (no per-carrier packing of their own) are left out: their riders' moves
+  // there stay unnamed, and the connection arcs join the moves around them.
+  std::erase_if(groups, [&](const Group& g) { return excluded.count({g.layer, g.from, g.to}) > 0; });
   auto typeOf = [&](int a) -> const ModelAgentType& {
     return in.types[static_cast<std::size_t>(in.agents[static_cast<std::size_t>(a)].type)];
   };
@@ -175,40 +189,31 @@ CarrierNetwork buildCarrierNetwork(const ModelInstance& in, const std::vector<st
   return out;
 }
 
-CarrierAssignment assignCarriers(const ModelInstance& in, const std::vector<std::vector<int>>& positions,
-                                 const flow::FlowOptions& options) {
-  CarrierAssignment out;
-  const int A = static_cast<int>(in.agents.size());
-  const int K = static_cast<int>(in.layerOrder.size());
-  out.carrierOf.assign(static_cast<std::size_t>(A), std::vector<int>(static_cast<std::size_t>(std::max(0, K - 1)), -1));
-  const auto net = buildCarrierNetwork(in, positions);
-  out.nodes = net.network.nodeCount();
-  out.arcs = net.network.arcCount();
-  out.commodities = net.network.commodityCount();
-  if (net.itemAgent.empty()) return out;  // NothingCarried
-  if (net.structurallyInfeasible) {
-    out.status = CarrierAssignmentStatus::NoPerCarrierRouting;
-    return out;
-  }
-  auto opts = options;
-  opts.explain = false;  // the caller only needs yes/no here
-  const auto r = flow::solve(net.network, opts);
+}  // namespace
+
+CarrierNetwork buildCarrierNetwork(const ModelInstance& in, const std::vector<std::vector<int>>& positions) {
+  return buildNetwork(in, positions, {});
+}
+
+namespace {
+
+/// Solve the network and read carrierOf from its paths; false if it has no integral optimum.
+bool solveNetwork(const CarrierNetwork& net, const flow::FlowOptions& options, CarrierAssignment& out, bool& failure) {
+  failure = false;
+  if (net.structurallyInfeasible) return false;
+  const auto r = flow::solve(net.network, options);
   out.lpRows = r.lpRows;
   out.lpColumns = r.lpColumns;
   out.method = r.method;
-  if (r.status == flow::FlowStatus::Infeasible) {
-    out.status = CarrierAssignmentStatus::NoPerCarrierRouting;
-    return out;
-  }
   if (r.status != flow::FlowStatus::Optimal) {
-    out.status = CarrierAssignmentStatus::SolverFailure;
-    return out;
+    failure = r.status != flow::FlowStatus::Infeasible;
+    return false;
   }
   for (std::size_t k = 0; k < net.itemAgent.size(); ++k) {
     const auto paths = flow::decomposePaths(net.network, r, flow::CommodityId(static_cast<int>(k)));
     if (paths.size() != 1) {
-      out.status = CarrierAssignmentStatus::SolverFailure;
-      return out;
+      failure = true;
+      return false;
     }
     for (auto arc : paths.front()) {
       const int ride = net.rideOfArc[arc.index()];
@@ -217,14 +222,74 @@ CarrierAssignment assignCarriers(const ModelInstance& in, const std::vector<std:
       out.carrierOf[static_cast<std::size_t>(net.itemAgent[k])][static_cast<std::size_t>(rd.layer)] = rd.carrier;
     }
   }
+  return true;
+}
+
+}  // namespace
+
+CarrierAssignment assignCarriers(const ModelInstance& in, const std::vector<std::vector<int>>& positions,
+                                 const flow::FlowOptions& options) {
+  CarrierAssignment out;
+  const int A = static_cast<int>(in.agents.size());
+  const int K = layersOf(positions);
+  const auto empty = std::vector<std::vector<int>>(static_cast<std::size_t>(A), std::vector<int>(static_cast<std::size_t>(std::max(0, K - 1)), -1));
+  out.carrierOf = empty;
+  auto opts = options;
+  opts.explain = false;  // only yes/no is needed here
+  std::set<GroupKey> excluded;
+  auto net = buildNetwork(in, positions, excluded);
+  out.nodes = net.network.nodeCount();
+  out.arcs = net.network.arcCount();
+  out.commodities = net.network.commodityCount();
+  if (net.itemAgent.empty()) return out;  // NothingCarried
+  bool failure = false;
+  if (!solveNetwork(net, opts, out, failure)) {
+    if (failure) {
+      out.carrierOf = empty;
+      out.status = CarrierAssignmentStatus::SolverFailure;
+      return out;
+    }
+    // Packing is independent per group leg (transfers only join them in the objective), so the
+    // group legs that cannot be packed on their own are exactly the ones to leave out.
+    int packable = 0;
+    for (const auto& g : groupLegs(in, positions)) {
+      if (g.items.empty()) continue;
+      std::vector<std::vector<int>> local(static_cast<std::size_t>(A));
+      for (int a = 0; a < A; ++a) {
+        const int at = positions[static_cast<std::size_t>(a)][static_cast<std::size_t>(g.layer)];
+        const int to = positions[static_cast<std::size_t>(a)][static_cast<std::size_t>(g.layer + 1)];
+        local[static_cast<std::size_t>(a)] = at == g.from && to == g.to ? std::vector<int>{at, to} : std::vector<int>{at, at};
+      }
+      CarrierAssignment probe;
+      probe.carrierOf = std::vector<std::vector<int>>(static_cast<std::size_t>(A), std::vector<int>(1, -1));
+      bool probeFailure = false;
+      if (solveNetwork(buildNetwork(in, local, {}), opts, probe, probeFailure)) {
+        ++packable;
+      } else if (probeFailure) {
+        out.status = CarrierAssignmentStatus::SolverFailure;
+        return out;
+      } else {
+        excluded.insert({g.layer, g.from, g.to});
+      }
+    }
+    out.carrierOf = empty;
+    net = buildNetwork(in, positions, excluded);
+    if (packable == 0 || !solveNetwork(net, opts, out, failure)) {
+      out.carrierOf = empty;
+      out.status = packable == 0 || !failure ? CarrierAssignmentStatus::NoPerCarrierRouting : CarrierAssignmentStatus::SolverFailure;
+      return out;
+    }
+  }
+  for (const auto& [layer, from, to] : excluded) out.unassigned.push_back({layer, from, to, -1});
   // Exact re-check: gates are exact only for single-size classes and one binding class per item.
-  if (!assignmentRespectsLimits(in, positions, out.carrierOf)) {
+  if (!assignmentRespectsLimits(in, positions, out.carrierOf, !excluded.empty())) {
     out.status = CarrierAssignmentStatus::NoPerCarrierRouting;
-    out.carrierOf.assign(out.carrierOf.size(), std::vector<int>(out.carrierOf.front().size(), -1));
+    out.carrierOf = empty;
+    out.unassigned.clear();
     return out;
   }
   out.transfers = countTransfers(out.carrierOf);
-  out.status = CarrierAssignmentStatus::Assigned;
+  out.status = excluded.empty() ? CarrierAssignmentStatus::Assigned : CarrierAssignmentStatus::PartlyAssigned;
   return out;
 }
 
@@ -242,9 +307,9 @@ int countTransfers(const std::vector<std::vector<int>>& carrierOf) {
 }
 
 bool assignmentRespectsLimits(const ModelInstance& in, const std::vector<std::vector<int>>& positions,
-                              const std::vector<std::vector<int>>& carrierOf) {
+                              const std::vector<std::vector<int>>& carrierOf, bool allowUncarried) {
   const int A = static_cast<int>(in.agents.size());
-  const int K = static_cast<int>(in.layerOrder.size());
+  const int K = layersOf(positions);
   const std::size_t D = in.limitClasses.size();
   auto at = [&](int a, int k) { return positions[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)]; };
   auto typeOf = [&](int a) -> const ModelAgentType& {
@@ -259,8 +324,9 @@ bool assignmentRespectsLimits(const ModelInstance& in, const std::vector<std::ve
         if (c >= 0) return false;  // mobile agents move themselves
         continue;
       }
-      if (moves != (c >= 0)) return false;  // every move carried, no ride without a move
-      if (!moves) continue;
+      if (!moves && c >= 0) return false;  // no ride without a move
+      if (moves && c < 0 && !allowUncarried) return false;  // every move carried
+      if (c < 0) continue;
       if (c >= A || !typeOf(c).mobile || at(c, k) != at(a, k) || at(c, k + 1) != at(a, k + 1)) return false;
       if (!canRide(in, in.agents[static_cast<std::size_t>(a)].type, in.agents[static_cast<std::size_t>(c)].type)) return false;
       auto& l = load[c];

@@ -15,8 +15,10 @@
 //   * an item may ride carrier c only if c's type has a non-zero limit for every class the
 //     item's type is in (ModelInstance limit classes, which include the docking classes).
 // solve() returns, among feasible assignments, one with the fewest transfers. The answer is
-// re-checked exactly (capacity and every class limit per carrier); when no per-carrier split
-// exists (sizes that do not pack, ...) the status says so and the caller keeps group legs.
+// re-checked exactly (capacity and every class limit per carrier). Packing is independent per
+// group leg, so when the whole problem is infeasible the group legs that cannot be packed on
+// their own (sizes that do not pack, ...) are left out and the rest is solved again
+// (PartlyAssigned); the caller keeps those group legs whole.
 #pragma once
 
 #include <optional>
@@ -34,6 +36,9 @@ enum class CarrierAssignmentStatus {
   NothingCarried,       ///< no immobile agent moves: nothing to assign
   NoPerCarrierRouting,  ///< the aggregate rule may hold, but no per-carrier assignment exists
   SolverFailure,        ///< the flow solver gave no answer (numerical failure)
+  /// Every group leg whose riders can be packed onto its carriers has them (carrierOf), with the
+  /// fewest transfers; the others (listed in `unassigned`) have no per-carrier packing.
+  PartlyAssigned,
 };
 
 /// One ride: carrier `carrier` (agent index) on the group leg of layer gap `layer` from -> to.
@@ -61,7 +66,10 @@ struct CarrierAssignment {
   /// carrierOf[a][k]: agent index of the carrier of immobile agent a in layer gap k (a moves
   /// positions[a][k] -> positions[a][k+1]); -1 where a does not move or is mobile.
   std::vector<std::vector<int>> carrierOf;
-  int transfers = 0;        ///< number of carrier changes between consecutive moves
+  /// Group legs without a per-carrier packing (PartlyAssigned; carrier = -1): their riders'
+  /// moves there have carrierOf -1, and the plan keeps them as one group leg.
+  std::vector<CarrierRide> unassigned;
+  int transfers = 0;        ///< number of carrier changes between consecutive named rides
   int nodes = 0;            ///< size of the flow network
   int arcs = 0;             ///< "
   int commodities = 0;      ///< "
@@ -74,8 +82,8 @@ struct CarrierAssignment {
 /// limit is non-zero for every limit class (incl. docking classes) the carried type belongs to.
 [[nodiscard]] bool canRide(const ModelInstance& in, int carriedType, int carrierType);
 
-/// Build the per-carrier port network of the routes positions[agent][layer] (agents x layers,
-/// location indices; every agent has in.layerOrder.size() entries).
+/// Build the per-carrier port network of the routes positions[agent][layer] (one row per agent
+/// of `in`, all of the same length = number of layers; location indices).
 [[nodiscard]] CarrierNetwork buildCarrierNetwork(const ModelInstance& in, const std::vector<std::vector<int>>& positions);
 
 /// Assign a carrier to every move of every carried agent with the fewest transfers, within each
@@ -88,8 +96,9 @@ struct CarrierAssignment {
 [[nodiscard]] int countTransfers(const std::vector<std::vector<int>>& carrierOf);
 
 /// Whether carrierOf respects, for every ride, the carrier's capacity (sum of max(1, demand))
-/// and every per-class limit, and only uses carriers that make the same move and may be ridden.
+/// and every per-class limit, and only uses carriers that make the same move and may be ridden;
+/// every move of a carried agent must have a carrier unless allowUncarried.
 [[nodiscard]] bool assignmentRespectsLimits(const ModelInstance& in, const std::vector<std::vector<int>>& positions,
-                                            const std::vector<std::vector<int>>& carrierOf);
+                                            const std::vector<std::vector<int>>& carrierOf, bool allowUncarried = false);
 
 }  // namespace redplan::cp

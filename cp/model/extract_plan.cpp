@@ -60,7 +60,8 @@ std::optional<std::vector<WrittenLeg>> writeLegs(const ModelInstance& in, const 
   const int A = static_cast<int>(in.agents.size());
   const int K = static_cast<int>(in.layerOrder.size());
   const int L = static_cast<int>(in.locations.size());
-  split = split && assignment.status == CarrierAssignmentStatus::Assigned;
+  split = split && (assignment.status == CarrierAssignmentStatus::Assigned ||
+                    assignment.status == CarrierAssignmentStatus::PartlyAssigned);
   std::vector<WrittenLeg> out;
   std::vector<int> lastLeg(static_cast<std::size_t>(A), -1);  // leg each agent last arrived on
   auto p = [&](int a, int k) { return pos[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)]; };
@@ -93,6 +94,8 @@ std::optional<std::vector<WrittenLeg>> writeLegs(const ModelInstance& in, const 
       const int from = id / L, to = id % L;
       std::vector<WrittenLeg> parts;
       bool ok = split;
+      for (int i : members)  // a group leg without a per-carrier packing stays whole
+        if (ok && !mobile(i)) ok = assignment.carrierOf[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)] >= 0;
       if (ok) {
         std::vector<int> idle;  // carriers that carry nothing here travel together
         for (int c : members) {

@@ -9,6 +9,8 @@
 
 #include <functional>
 #include <random>
+#include <set>
+#include <tuple>
 
 #include "cp/model/carrier_assignment.hpp"
 
@@ -77,7 +79,7 @@ std::shared_ptr<const ModelInstance> makeInstance(const Spec& s) {
 /// the riders' demand within capacity and each class within the carrier's limit.
 bool respects(const ModelInstance& in, const std::vector<std::vector<int>>& pos, const std::vector<std::vector<int>>& table) {
   const int A = static_cast<int>(in.agents.size());
-  const int K = static_cast<int>(in.layerOrder.size());
+  const int K = static_cast<int>(pos.front().size());
   auto ty = [&](int a) -> const ModelAgentType& { return in.types[static_cast<std::size_t>(in.agents[static_cast<std::size_t>(a)].type)]; };
   for (int k = 0; k + 1 < K; ++k)
     for (int c = 0; c < A; ++c) {
@@ -103,20 +105,22 @@ bool respects(const ModelInstance& in, const std::vector<std::vector<int>>& pos,
 
 /// Minimum transfers over every assignment of a carrier (making the same move) to every move of
 /// every immobile agent that respects() accepts; -1 if none.
-int bruteForce(const ModelInstance& in, const std::vector<std::vector<int>>& pos) {
+using GroupKey = std::tuple<int, int, int>;  // (gap, from, to)
+
+int bruteForce(const ModelInstance& in, const std::vector<std::vector<int>>& pos, const std::set<GroupKey>& skip = {}) {
   const int A = static_cast<int>(in.agents.size());
-  const int K = static_cast<int>(in.layerOrder.size());
+  const int K = static_cast<int>(pos.front().size());
   std::vector<std::pair<int, int>> moves;  // (agent, gap)
   for (int a = 0; a < A; ++a)
     if (!in.types[static_cast<std::size_t>(in.agents[static_cast<std::size_t>(a)].type)].mobile)
       for (int k = 0; k + 1 < K; ++k)
-        if (pos[a][k] != pos[a][k + 1]) moves.push_back({a, k});
+        if (pos[a][k] != pos[a][k + 1] && !skip.count({k, pos[a][k], pos[a][k + 1]})) moves.push_back({a, k});
   std::vector<std::vector<int>> table(static_cast<std::size_t>(A), std::vector<int>(static_cast<std::size_t>(K - 1), -1));
   int best = -1;
   std::function<void(std::size_t)> rec = [&](std::size_t m) {
     if (m == moves.size()) {
       const bool ok = respects(in, pos, table);
-      CHECK(assignmentRespectsLimits(in, pos, table) == ok);
+      CHECK(assignmentRespectsLimits(in, pos, table, !skip.empty()) == ok);
       if (!ok) return;
       int t = 0;  // transfers, counted here again
       for (const auto& row : table) {
@@ -149,7 +153,7 @@ TEST_SUITE("cp/model") {
   TEST_CASE("carrier assignment: fewest transfers equal brute force on random layered routes") {
     std::mt19937 rng(6061);
     auto pick = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
-    int assigned = 0, none = 0, withTransfers = 0;
+    int assigned = 0, none = 0, partly = 0, withTransfers = 0;
     for (int round = 0; round < 400; ++round) {
       Spec s;
       s.layers = pick(3, 6);
@@ -200,8 +204,32 @@ TEST_SUITE("cp/model") {
         continue;
       }
       if (expected < 0) {
-        CHECK(got.status == CarrierAssignmentStatus::NoPerCarrierRouting);
         ++none;
+        if (got.status == CarrierAssignmentStatus::NoPerCarrierRouting) continue;
+        // Partly assigned: exactly the group legs that cannot be packed on their own are left
+        // out, and the rest has the fewest transfers.
+        REQUIRE(got.status == CarrierAssignmentStatus::PartlyAssigned);
+        ++partly;
+        std::set<GroupKey> skip;
+        for (const auto& u : got.unassigned) skip.insert({u.layer, u.from, u.to});
+        for (int k = 0; k + 1 < s.layers; ++k) {
+          std::set<GroupKey> groups;
+          for (int p = carriers; p < carriers + payloads; ++p)
+            if (pos[p][k] != pos[p][k + 1]) groups.insert({k, pos[p][k], pos[p][k + 1]});
+          for (const auto& g : groups) {
+            auto local = pos;  // only this group leg moves
+            for (auto& row : local) {
+              const bool inGroup = row[k] == std::get<1>(g) && row[k + 1] == std::get<2>(g);
+              row = {row[k], inGroup ? row[k + 1] : row[k]};
+            }
+            CHECK((bruteForce(*in, local) < 0) == (skip.count(g) > 0));
+          }
+        }
+        CHECK(respects(*in, pos, got.carrierOf));
+        for (int p = carriers; p < carriers + payloads; ++p)
+          for (int k = 0; k + 1 < s.layers; ++k)
+            if (pos[p][k] != pos[p][k + 1]) CHECK((got.carrierOf[p][k] >= 0) == (skip.count({k, pos[p][k], pos[p][k + 1]}) == 0));
+        CHECK(got.transfers == bruteForce(*in, pos, skip));
         continue;
       }
       REQUIRE(got.status == CarrierAssignmentStatus::Assigned);
@@ -214,10 +242,12 @@ TEST_SUITE("cp/model") {
       ++assigned;
       if (expected > 0) ++withTransfers;
     }
-    MESSAGE("assigned " << assigned << " (" << withTransfers << " with transfers), no per-carrier routing " << none);
+    MESSAGE("assigned " << assigned << " (" << withTransfers << " with transfers), no full per-carrier routing " << none
+                        << " (" << partly << " partly assigned)");
     CHECK(assigned > 50);
     CHECK(withTransfers > 5);
     CHECK(none > 5);
+    CHECK(partly > 5);
   }
 
   TEST_CASE("carrier assignment: a payload stays on its carrier when it can and transfers when it must") {
@@ -292,5 +322,15 @@ TEST_SUITE("cp/model") {
     const auto c = assignCarriers(*makeInstance(p), pos3);
     CHECK(c.status == CarrierAssignmentStatus::NoPerCarrierRouting);
     CHECK(bruteForce(*makeInstance(p), pos3) == -1);
+    // The same unpackable leg followed by a leg that packs: only the first stays unassigned.
+    std::vector<std::vector<int>> pos4 = {{0, 1, 2}, {0, 1, 2}, {0, 1, 2}, {0, 1, 2}, {0, 1, 1}};
+    const auto e = assignCarriers(*makeInstance(p), pos4);
+    REQUIRE(e.status == CarrierAssignmentStatus::PartlyAssigned);
+    REQUIRE(e.unassigned.size() == 1);
+    CHECK(e.unassigned[0].layer == 0);
+    CHECK(e.carrierOf[2][0] == -1);
+    CHECK(e.carrierOf[2][1] >= 0);
+    CHECK(e.carrierOf[3][1] >= 0);
+    CHECK(e.carrierOf[2][1] != e.carrierOf[3][1]);  // two payloads of demand 2 need both carriers
   }
 }
