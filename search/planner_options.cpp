@@ -257,7 +257,7 @@ std::vector<OptionSpec> buildTable() {
                           if (s == "visits") return cp::RouteFormulation::Visits;
                           return std::nullopt;
                         }));
-  t.push_back(choiceOpt({"model.flow-check", "flow-check", "transport flow check: off, leaves (mobile routes fixed) or lp (also the LP relaxation before)", ""},
+  t.push_back(choiceOpt({"model.flow-check", "flow-check", "transport flow check: off, leaves (once mobile routes are fixed) or lp (also a relaxed flow while they are open)", ""},
                         REDPLAN_REF(model.flowCheck), {"off", "leaves", "lp"},
                         [](std::string_view s) -> std::optional<cp::FlowCheck> {
                           if (s == "off") return cp::FlowCheck::Off;
