@@ -100,8 +100,9 @@ class FlowRouteBrancher : public Gecode::Brancher {
       if (fits) return;
       suggestion_.reset();
     }
-    if (!mobile_.assigned() || !bools_.assigned()) return;
     const auto& d = *shared_.data;
+    // Without integral flows (flow.integral = false) there are no routes to suggest.
+    if (!d.flow.integral || !mobile_.assigned() || !bools_.assigned()) return;
     std::vector<int> mobile(static_cast<std::size_t>(mobile_.size())), immobile(static_cast<std::size_t>(immobile_.size()), -1);
     for (int p = 0; p < mobile_.size(); ++p) mobile[static_cast<std::size_t>(p)] = mobile_[p].val();
     for (int p = 0; p < immobile_.size(); ++p)
