@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 
 #include "propagators/argument_error.hpp"
 
@@ -98,10 +99,26 @@ TransportFlow solveTransportFlow(const FlowCheckData& d, const LegCapacities& ca
       }
     }
   for (int l = 0; l < L; ++l) plain(b.addArc(node(l, K - 1), sink, flow::kUnlimited, 0.0));
+  // Identical agents (same start, demand, class and waypoints) are one commodity with one unit
+  // each: exact, since their items are interchangeable, and a group of payloads that travel
+  // together is then a single-commodity problem (shortest paths, no MIP).
+  std::vector<std::vector<int>> members;  // per commodity: agent indices, ascending
+  std::map<std::vector<int>, int> commodityOf;
   for (int i = 0; i < I; ++i) {
+    std::vector<int> key = {d.immobileStart[static_cast<std::size_t>(i)], std::max(1, d.immobileSize[static_cast<std::size_t>(i)]),
+                            d.immobileClass[static_cast<std::size_t>(i)]};
+    key.insert(key.end(), waypoints.begin() + static_cast<std::ptrdiff_t>(i) * K,
+               waypoints.begin() + static_cast<std::ptrdiff_t>(i + 1) * K);
+    auto [it, fresh] = commodityOf.emplace(std::move(key), static_cast<int>(members.size()));
+    if (fresh) members.emplace_back();
+    members[static_cast<std::size_t>(it->second)].push_back(i);
+  }
+  for (const auto& group : members) {
+    const int i = group.front();
     flow::Commodity c;
     c.origin = node(d.immobileStart[static_cast<std::size_t>(i)], 0);
     c.destination = sink;
+    c.units = static_cast<std::int64_t>(group.size());
     c.size = std::max(1, d.immobileSize[static_cast<std::size_t>(i)]);
     const int ic = d.immobileClass[static_cast<std::size_t>(i)];
     if (ic >= 0 && ic < d.classes) c.cls = cls[static_cast<std::size_t>(ic)];
@@ -120,7 +137,10 @@ TransportFlow solveTransportFlow(const FlowCheckData& d, const LegCapacities& ca
   if (r.status == flow::FlowStatus::Infeasible && r.explanation) {
     const auto& ex = *r.explanation;
     out.structural = ex.structural;
-    if (ex.structural) out.commodity = ex.commodity.valid() ? static_cast<int>(ex.commodity.index()) : -1;
+    if (ex.structural && ex.commodity.valid()) {
+      out.structuralAgents = members[ex.commodity.index()];
+      out.commodity = out.structuralAgents.front();
+    }
     for (const auto& ref : ex.capacities) {
       TransportFlow::Leg leg = legOfArc[ref.arc.index()];
       if (leg.layer < 0) continue;  // unlimited arcs are never explained; be safe
@@ -130,16 +150,18 @@ TransportFlow solveTransportFlow(const FlowCheckData& d, const LegCapacities& ca
   }
   if (r.status == flow::FlowStatus::Optimal && !relaxation && opt.integral) {
     out.routes.assign(static_cast<std::size_t>(I * K), -1);
-    for (int i = 0; i < I; ++i) {
-      const auto paths = flow::decomposePaths(net, r, flow::CommodityId(i));
-      int loc = d.immobileStart[static_cast<std::size_t>(i)];
-      out.routes[static_cast<std::size_t>(i * K)] = loc;
-      if (paths.empty()) continue;
-      for (flow::ArcId a : paths.front()) {
-        const auto& arc = net.arc(a);
-        if (arc.to == sink) break;
-        const int k = static_cast<int>(arc.to.index()) / L;
-        out.routes[static_cast<std::size_t>(i * K + k)] = static_cast<int>(arc.to.index()) % L;
+    for (std::size_t g = 0; g < members.size(); ++g) {
+      const auto paths = flow::decomposePaths(net, r, flow::CommodityId(static_cast<std::int32_t>(g)));
+      for (std::size_t j = 0; j < members[g].size(); ++j) {
+        const int i = members[g][j];
+        out.routes[static_cast<std::size_t>(i * K)] = d.immobileStart[static_cast<std::size_t>(i)];
+        if (j >= paths.size()) continue;
+        for (flow::ArcId a : paths[j]) {
+          const auto& arc = net.arc(a);
+          if (arc.to == sink) break;
+          const int k = static_cast<int>(arc.to.index()) / L;
+          out.routes[static_cast<std::size_t>(i * K + k)] = static_cast<int>(arc.to.index()) % L;
+        }
       }
     }
   }
@@ -241,7 +263,10 @@ void FlowFeasibility::learn(const TransportFlow& f) const {
     }
   }
   // Commodity side: the causes of the waypoints (of the unroutable agent only, if structural).
-  auto relevant = [&](int i) { return !f.structural || f.commodity < 0 || f.commodity == i; };
+  auto relevant = [&](int i) {
+    return !f.structural || f.structuralAgents.empty() ||
+           std::find(f.structuralAgents.begin(), f.structuralAgents.end(), i) != f.structuralAgents.end();
+  };
   std::vector<char> covered(static_cast<std::size_t>(immobile_.size()), 0);
   for (int j = 0; j < bools_.size(); ++j) {
     if (!bools_[j].one() || !relevant(d.boolAgent[static_cast<std::size_t>(j)])) continue;

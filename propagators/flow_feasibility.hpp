@@ -76,7 +76,9 @@ struct TransportFlow {
   };
   std::vector<Leg> explained;
   bool structural = false;  ///< Infeasible whatever the capacities; `commodity` is the agent
-  int commodity = -1;       ///< immobile agent index when structural
+  int commodity = -1;       ///< immobile agent index when structural (the first of its group)
+  std::vector<int> structuralAgents;  ///< when structural: the agents of the unroutable commodity
+                                      ///< (identical agents share one commodity)
 };
 
 /// Leg capacities: total[(k*L + l)*L + l'] and cls[d][same index].

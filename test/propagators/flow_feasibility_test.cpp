@@ -53,7 +53,7 @@ void post(CheckSpace& s, const Layout& lay, FlowCheckMode mode, const std::share
   for (int p = 0; p < lay.mobileVars(); ++p) mobile << s.x[v++];
   for (int p = 0; p < lay.immobileVars(); ++p) immobile << s.x[v++];
   for (int j = 0; j < lay.boolVars(); ++j) bools << s.boolOf(v++);
-  FlowFeasibility::Shared sh{std::make_shared<const FlowCheckData>(lay.data), store, nullptr, mode};
+  FlowFeasibility::Shared sh{std::make_shared<const FlowCheckData>(lay.data), store, nullptr, mode, nullptr};
   flowFeasibility(s, mobile, immobile, bools, sh);
 }
 
@@ -180,7 +180,7 @@ TEST_SUITE("propagators") {
   TEST_CASE("flow feasibility: misuse is an ArgumentError") {
     const Layout lay = twoCarriersTwoPayloads();
     CheckSpace s(domainsOf(lay, true));
-    FlowFeasibility::Shared sh{std::make_shared<const FlowCheckData>(lay.data), nullptr, nullptr, FlowCheckMode::Leaves};
+    FlowFeasibility::Shared sh{std::make_shared<const FlowCheckData>(lay.data), nullptr, nullptr, FlowCheckMode::Leaves, nullptr};
     CHECK_THROWS_AS(flowFeasibility(s, {s.x[0]}, {s.x[1]}, {}, sh), ArgumentError);
   }
 }
