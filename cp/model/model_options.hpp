@@ -38,7 +38,7 @@ struct ModelOptions {
   /// Refuse to post a model whose estimate (cp/model/model_size.hpp) exceeds this; 0 = no limit.
   long long maxModelSize = 2000000;
   FlowCheck flowCheck = FlowCheck::Leaves;  ///< transport flow check (docs/model.md)
-  bool flowNogoods = true;       ///< learn nogoods from infeasible flows (shared by all clones)
+  bool flowNogoods = false;      ///< learn nogoods from infeasible flows (shared by all clones; measured slower, docs/model.md)
   flow::FlowOptions flow;        ///< how the transport flow is solved (the flow.* options)
 };
 

@@ -5,7 +5,9 @@
 // (The same optimum in every mode: enumeration_test.cpp.)
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -90,13 +92,36 @@ TEST_CASE("flow check: corpus missions that force payload transport") {
   checkMission(dir / "should_fail" / "3_test-immobile-10.xml", false);
 }
 
+TEST_CASE("flow check: where the check prunes, every mode and nogoods on or off prove the same optimum") {
+  // 9 payloads, one carrier of capacity 4: three trips over free layers (benchmarks/).
+  const auto mission = load(test::kSourceDir / "benchmarks" / "flow_search_ferry3.xml");
+  std::optional<double> optimum;
+  for (const auto& [name, mode] : kModes)
+    for (bool nogoods : {false, true}) {
+      INFO("flow-check ", std::string(name), " nogoods ", nogoods);
+      search::PlannerOptions o;
+      o.search.strategy = search::Strategy::Bab;
+      o.search.timeLimitSeconds = 30;
+      o.model.flowCheck = mode;
+      o.model.flowNogoods = nogoods;
+      const auto r = search::solve(mission, o);
+      REQUIRE((r.status == search::SolveStatus::Optimal));
+      REQUIRE(r.best);
+      CHECK(cp::verifyPlan(*mission, *r.best, r.best->options).valid());
+      if (!optimum) optimum = r.best->cost.cost;
+      CHECK(std::abs(r.best->cost.cost - *optimum) <= 1e-6);
+    }
+}
+
 TEST_CASE("flow check: a run is deterministic for a seed (nogoods and flow routes included)") {
-  const auto mission = load(test::kMissionsDir / "tiny" / "relay-three-sites.xml");
+  // ferry3: flow failures and nogoods happen within the node limit.
+  const auto mission = load(test::kSourceDir / "benchmarks" / "flow_search_ferry3.xml");
   for (cp::FlowCheck mode : {cp::FlowCheck::Leaves, cp::FlowCheck::Lp}) {
     search::PlannerOptions o;
     o.model.flowCheck = mode;
+    o.model.flowNogoods = true;
     o.search.timeLimitSeconds = 0;
-    o.search.nodeLimit = 3000;
+    o.search.nodeLimit = 400;
     o.seed = 7;
     const auto a = search::solve(mission, o);
     const auto b = search::solve(mission, o);
