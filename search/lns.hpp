@@ -6,7 +6,9 @@
 // and the cost bound posted; a BAB with a fail budget explores it. Every lnsProofEvery
 // neighbourhoods a complete run follows (the whole root under the cost bound, with a fail budget
 // that doubles each time), so LNS can still prove optimality or infeasibility when the search
-// space is small enough. The Space needs no master()/slave() cooperation: the neighbourhood is
+// space is small enough. Complete runs never take more than half of the fails: one is only started
+// while the fails spent on them so far do not exceed those spent on neighbourhoods (measured on
+// the paper mission: without that rule the doubling budgets took over 90 % of a 300 s run). The Space needs no master()/slave() cooperation: the neighbourhood is
 // chosen here, from the decision variables the caller names.
 #pragma once
 
@@ -23,6 +25,7 @@ EngineResult<S> runLns(S& root, const SearchOptions& opts, std::uint64_t seed,
   Gecode::Rnd rnd(deriveSeed(seed, 0x4c4e53));  // "LNS"
   std::uint64_t proofBudget = static_cast<std::uint64_t>(opts.lnsIterationFails) * 4;
   std::uint64_t sinceProof = 0;
+  std::uint64_t proofFails = 0, neighbourhoodFails = 0;  // effort split (see the header comment)
 
   // A complete run under the current bound; true if it exhausted its space.
   auto completeRun = [&](std::uint64_t budget) {
@@ -30,7 +33,9 @@ EngineResult<S> runLns(S& root, const SearchOptions& opts, std::uint64_t seed,
     if (r.best) s->constrain(*r.best);
     stop.setLocalFailBudget(budget);
     Gecode::BAB<S> e(s.get(), o);
+    const std::uint64_t before = r.stats.fails;
     bool stopped = detail::drain(e, r, stop, onSolution, false);
+    proofFails += r.stats.fails - before;
     stop.setLocalFailBudget(0);
     r.stats.lnsProofRuns++;
     return !stopped;
@@ -48,7 +53,8 @@ EngineResult<S> runLns(S& root, const SearchOptions& opts, std::uint64_t seed,
   }
 
   while (!stop.globalLimitReached()) {
-    if (opts.lnsProofEvery > 0 && sinceProof >= static_cast<std::uint64_t>(opts.lnsProofEvery)) {
+    if (opts.lnsProofEvery > 0 && sinceProof >= static_cast<std::uint64_t>(opts.lnsProofEvery) &&
+        proofFails <= neighbourhoodFails) {
       sinceProof = 0;
       if (completeRun(proofBudget)) {
         r.outcome = EngineOutcome::Complete;
@@ -67,10 +73,18 @@ EngineResult<S> runLns(S& root, const SearchOptions& opts, std::uint64_t seed,
     Gecode::relax(*s, xi, bi, rnd, opts.lnsRelaxProbability);
     Gecode::relax(*s, xb, bb, rnd, opts.lnsRelaxProbability);
     s->constrain(*r.best);
-    if (s->status() == Gecode::SS_FAILED) continue;
+    // A neighbourhood counts at least an eighth of its budget, so that neighbourhoods failing at once
+    // (the best plan may be optimal) still make room for the complete runs that prove it.
+    const std::uint64_t minCharge = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(opts.lnsIterationFails) / 8);
+    if (s->status() == Gecode::SS_FAILED) {
+      neighbourhoodFails += minCharge;
+      continue;
+    }
     stop.setLocalFailBudget(static_cast<std::uint64_t>(opts.lnsIterationFails));
     Gecode::BAB<S> e(s.get(), o);
+    const std::uint64_t before = r.stats.fails;
     detail::drain(e, r, stop, onSolution, false);
+    neighbourhoodFails += std::max(minCharge, r.stats.fails - before);
     stop.setLocalFailBudget(0);
   }
   r.outcome = EngineOutcome::Incomplete;

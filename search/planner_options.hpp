@@ -41,7 +41,7 @@ enum class Branching {
 
 /// Engine, restarts and limits.
 struct SearchOptions {
-  Strategy strategy = Strategy::Bab;  ///< engine
+  Strategy strategy = Strategy::Lns;  ///< engine (default measured best: docs/search.md "Default strategy")
   double timeLimitSeconds = 60.0;     ///< wall-clock limit [s]; 0 = none
   std::int64_t nodeLimit = 0;         ///< node limit; 0 = none
   std::int64_t failLimit = 0;         ///< fail limit; 0 = none

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Issue 5: redplan's best cost against upstream TemPl's stored solutions on the same missions.
 //
-// Every reference run under the corpus' sample_mission/ is solved by `redplan solve` (short limit,
-// seed 1) and every stored upstream final_solution_network.gexf is imported; both are verified and
+// Every reference run under the corpus' sample_mission/ is solved by `redplan solve` (LNS, short
+// limit, seed 1) and every stored upstream final_solution_network.gexf is imported; both are verified and
 // scored by `redplan analyse --upstream-compatible` (the readings upstream used, same derived E_max),
 // so the costs are comparable. Asserted: redplan's plan verifies and its cost is <= every upstream
-// plan's cost (on the paper mission only a warning: its single upstream plan is rejected by the
-// verifier and redplan's plan is 0.0075 worse there, see docs/upstream-comparison.md); where redplan proves the mission infeasible, every upstream plan must be rejected
+// plan's cost, including the paper mission's (test2), whose one upstream plan the verifier rejects
+// and which LNS beats on energy (docs/upstream-comparison.md); where redplan proves the mission infeasible, every upstream plan must be rejected
 // by the verifier (a valid plan would contradict the proof). The full table with 20 s solves is
 // benchmarks/upstream_comparison.sh.
 #include <doctest/doctest.h>
@@ -100,12 +100,15 @@ TEST_CASE("upstream comparison: redplan's verified cost is at most every stored 
     CAPTURE(run);
     const fs::path mission = missionOf(runDir);
     REQUIRE(!mission.empty());
-    // The paper mission (test2, lat/long, 14 agents) needs longer than the small ones.
+    // A fail limit, not a time limit, so that the outcome does not depend on the machine's load:
+    // on the paper mission (test2, lat/long, 14 agents) LNS with seed 1 passes upstream's energy
+    // after 6.5 k fails (measured, about 1 s on an idle core); 40 k fails leave room to spare. The
+    // time limit is only a safety net.
     const bool latLong = hasLatLong(mission);
-    const std::string limit = latLong ? "5" : "3";
+    const std::string limit = "60 --fail-limit 40000";
     const fs::path rplan = tmp / (run + "-redplan.json");
     Run s = runRedplan("solve " + quoted(mission) +
-                       " --min-activity 1800 --model.rho upstream --templ-compat --seed 1 --time-limit " + limit +
+                       " --min-activity 1800 --model.rho upstream --templ-compat --strategy lns --seed 1 --time-limit " + limit +
                        (latLong ? " --distance-metric legacy-swapped-mercator" : "") + " --json --out " +
                        quoted(rplan));
     const std::string status = nlohmann::json::parse(s.out).at("status").get<std::string>();
@@ -136,13 +139,7 @@ TEST_CASE("upstream comparison: redplan's verified cost is at most every stored 
       const double ucost = scoreOf(mission, uplan);
       MESSAGE(run << "/" << sol << ": upstream " << ucost << std::string(upstreamValid ? " (valid)" : " (rejected)")
                   << ", redplan " << rcost);
-      if (upstreamValid || !latLong) {
-        CHECK(rcost <= ucost + 1e-9);
-      } else {
-        // Paper mission: the one stored upstream plan leaves b6 [t10,t14] without a Payload and
-        // is cheaper in energy than redplan's valid plans found so far (docs/upstream-comparison.md).
-        WARN(rcost <= ucost + 1e-9);
-      }
+      CHECK(rcost <= ucost + 1e-9);
       ++compared;
     }
   }
