@@ -54,6 +54,20 @@ std::vector<int> distanceTable(const cp::ModelInstance& in) {
   return d;
 }
 
+/// Value of a layer-major position (index i = layer * agents + agent): stay where the agent was
+/// at the previous layer if that is still possible (a cheap plan mostly waits: energy counts the
+/// horizon, not the distance), else the smallest location. Branching x = v / x != v stays complete.
+int stayWhereItWas(const Gecode::Space& home, Gecode::IntVar x, int i) {
+  const auto& m = static_cast<const cp::MissionModel&>(home);
+  const int agents = static_cast<int>(m.instance().agents.size());
+  const int a = i % agents, k = i / agents;
+  if (k > 0) {
+    const Gecode::IntVar prev = m.position(a, k - 1);
+    if (prev.assigned() && x.in(prev.val())) return prev.val();
+  }
+  return x.min();
+}
+
 }  // namespace
 
 void postMissionBranching(cp::MissionModel& model, const SearchOptions& opts, std::uint64_t seed) {
@@ -83,6 +97,20 @@ void postMissionBranching(cp::MissionModel& model, const SearchOptions& opts, st
     branch(model, comp, INT_VAR_NONE(), INT_VAL_MIN());
   branch(model, rows, BOOL_VAR_NONE(), BOOL_VAL_MAX());
   const int layers = layersOf(model);
+  if (opts.branching == Branching::Staged) {
+    // Every agent's position at layer k before any at layer k+1, mobile and immobile together:
+    // the carrying, pool-sharing and timing propagators then see whole layer gaps, and a payload
+    // is placed while the carriers of that gap are known. Measured against agent-by-agent routes
+    // (docs/search.md, "Route order"): never worse on the corpus, and the only order that finds a
+    // plan for test-mission-5 and transterra-mission-0.7 at all.
+    IntVarArgs layerMajor;
+    for (int k = 0; k < layers; ++k)
+      for (int a = 0; a < agents; ++a) layerMajor << model.position(a, k);
+    branch(model, layerMajor, INT_VAR_NONE(), INT_VAL(&stayWhereItWas));
+    branch(model, model.times(), INT_VAR_NONE(), INT_VAL_MIN());
+    branch(model, model.cost(), INT_VAL_MIN());
+    return;
+  }
   const std::vector<int> dist = distanceTable(in);
   const int locations = static_cast<int>(in.locations.size());
   for (bool mobile : {true, false}) {

@@ -2,9 +2,10 @@
 // The branching of the mission model, posted by search/ on the root space (the model posts only
 // constraints). Order as documented in cp/model/mission_model.hpp and docs/search.md:
 // satisfaction (allow-partial), compositions and assignments requirement by requirement in layer
-// order, mobile routes then immobile routes with the route brancher (stay, else nearest), times
-// at their earliest, and finally the cost (fixed by then; the last brancher is a safety net so a
-// leaf is always a full assignment).
+// order, then the routes of all agents layer by layer (stay where it was, else the smallest
+// location; Branching::StagedAgentRoutes instead routes mobile agents one by one with the route
+// brancher and immobile ones from the transport flow), times at their earliest, and finally the
+// cost (fixed by then; the last brancher is a safety net so a leaf is always a full assignment).
 #pragma once
 
 #include <gecode/int.hh>

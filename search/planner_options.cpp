@@ -202,11 +202,14 @@ std::vector<OptionSpec> buildTable() {
                      REDPLAN_REF(search.lnsProofEvery), 0, 1e6));
   t.push_back(boolOpt({"search.random-tie-break", "", "break variable-selection ties at random (seeded)", ""},
                       REDPLAN_REF(search.randomTieBreak)));
-  t.push_back(choiceOpt({"search.branching", "branching", "branchers: staged (per requirement, route brancher) or model-default", ""},
-                        REDPLAN_REF(search.branching), {"staged", "model-default"},
+  t.push_back(choiceOpt({"search.branching", "branching",
+                         "branchers: staged (compositions, agents, routes layer by layer), model-default, or "
+                         "staged-agent-routes (routes agent by agent, immobile ones from the transport flow)", ""},
+                        REDPLAN_REF(search.branching), {"staged", "model-default", "staged-agent-routes"},
                         [](std::string_view s) -> std::optional<Branching> {
                           if (s == "staged") return Branching::Staged;
                           if (s == "model-default") return Branching::ModelDefault;
+                          if (s == "staged-agent-routes") return Branching::StagedAgentRoutes;
                           return std::nullopt;
                         }));
   // flow: the model reads ModelOptions::flow; PlannerOptions::flow mirrors it (mirrorFlow).

@@ -35,8 +35,9 @@ enum class Strategy {
 
 /// Which branchers search/ posts on the root (search/branching.hpp).
 enum class Branching {
-  Staged,        ///< requirement by requirement (composition, agents), route brancher, times
+  Staged,        ///< compositions and agents in layer order, then every route layer by layer, times
   ModelDefault,  ///< the model's own default (cp::MissionModel::branchDefault)
+  StagedAgentRoutes,  ///< as Staged, but mobile routes agent by agent, then immobile ones from the flow
 };
 
 /// Engine, restarts and limits.
