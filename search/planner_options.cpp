@@ -278,6 +278,9 @@ std::vector<OptionSpec> buildTable() {
                      REDPLAN_REF(model.safetyResolution), 10, 1e8));
   t.push_back(intOpt({"model.cost-resolution", "", "integer cost units per unit of the real cost", ""},
                      REDPLAN_REF(model.costResolution), 10, 1e8));
+  t.push_back(intOpt({"model.max-size", "", "do not post models estimated above this many variables and reified "
+                      "arrivals (0 = no limit; docs/model.md \"Model size\")", ""},
+                     REDPLAN_REF(model.maxModelSize), 0, kNoMax));
   // output
   t.push_back(textOpt({"output.plan-file", "out", "plan JSON, written atomically at the end and after each improvement", ""},
                       REDPLAN_REF(output.planFile)));

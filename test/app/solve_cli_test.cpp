@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "test_paths.hpp"
 
@@ -25,9 +26,14 @@ struct Run {
   std::string out;
 };
 
-/// Run `redplan <args>` with stdout captured (stderr to a file next to it).
+/// Where runRedplan puts stderr: per process, because ctest -j runs test cases in parallel.
+fs::path stderrPath() {
+  return fs::temp_directory_path() / ("redplan_solve_cli_stderr_" + std::to_string(getpid()) + ".txt");
+}
+
+/// Run `redplan <args>` with stdout captured (stderr to stderrPath()).
 Run runRedplan(const std::string& args) {
-  const fs::path err = fs::temp_directory_path() / "redplan_solve_cli_stderr.txt";
+  const fs::path err = stderrPath();
   const std::string cmd = kRedplanExe.string() + " " + args + " 2>" + err.string();
   Run r;
   FILE* p = popen(cmd.c_str(), "r");
@@ -42,7 +48,7 @@ Run runRedplan(const std::string& args) {
 std::string tiny(const std::string& f) { return (kMissionsDir / "tiny" / f).string(); }
 
 fs::path tempFile(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / ("redplan_solve_cli_" + name);
+  fs::path p = fs::temp_directory_path() / ("redplan_solve_cli_" + std::to_string(getpid()) + "_" + name);
   fs::remove(p);
   return p;
 }
@@ -89,6 +95,51 @@ TEST_CASE("solve cli: a limit without a plan exits 3 with status unknown") {
     CHECK(j["status"] == "feasible");
     CHECK(r.code == 0);
   }
+}
+
+TEST_CASE("solve cli: a model above model.max-size is not posted: exit 3, status unknown, the estimate on stderr") {
+  const fs::path plan = tempFile("max_size.json");
+  const fs::path err = stderrPath();
+  // relay-three-sites: 5 agents x 7 layers = 35 positions + 4 x 5 assignments = 55 > 50
+  Run r = runRedplan("solve " + tiny("relay-three-sites.xml") + " --model.max-size 50 --json --out " + plan.string());
+  CHECK(r.code == 3);
+  CHECK(nlohmann::json::parse(r.out)["status"] == "unknown");
+  CHECK(readJson(plan)["status"] == "unknown");
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  CHECK(ss.str().find("model.max-size = 50") != std::string::npos);
+  // the same mission under the limit is solved
+  Run ok = runRedplan("solve " + tiny("relay-three-sites.xml") + " --model.max-size 55 --time-limit 1 --json");
+  CHECK(ok.code == 0);
+}
+
+TEST_CASE("solve cli: a mission without requirements has nothing to plan: exit 2 with a message") {
+  const fs::path plan = tempFile("nothing.json");
+  const fs::path mission = tempFile("nothing.xml");
+  {
+    // relay-three-sites without its requirements
+    std::ifstream in(tiny("relay-three-sites.xml"));
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string text = ss.str();
+    const auto a = text.find("<requirements>"), b = text.find("</requirements>");
+    REQUIRE(a != std::string::npos);
+    REQUIRE(b != std::string::npos);
+    text.replace(a, b + std::string("</requirements>").size() - a, "<requirements></requirements>");
+    const auto c = text.find("<constraints>"), d = text.find("</constraints>");
+    if (c != std::string::npos && d != std::string::npos) text.erase(c, d + std::string("</constraints>").size() - c);
+    std::ofstream(mission) << text;
+  }
+  Run r = runRedplan("solve " + mission.string() + " --out " + plan.string());
+  CHECK(r.code == 2);
+  CHECK_FALSE(fs::exists(plan));
+  const fs::path err = stderrPath();
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  CHECK(ss.str().find("error: the mission has no requirements: there is nothing to plan") != std::string::npos);
+  fs::remove(mission);
 }
 
 TEST_CASE("solve cli: bad options and bad missions exit 2 and write no plan file") {
