@@ -11,6 +11,7 @@
 #include "cp/mission/mission_reader.hpp"
 #include "cp/model/mission_model.hpp"
 #include "cp/plan/verifier.hpp"
+#include "first_plan.hpp"
 #include "test_paths.hpp"
 
 using namespace redplan;
@@ -22,34 +23,15 @@ enum class Expect { Plan, Infeasible };
 
 void check(const std::filesystem::path& file, Expect expect) {
   INFO(file.string());
-  LoadOptions lo;
-  lo.catalog = orgmodel::Catalog::fromEnvironment();
-  const auto loaded = loadMission(file, lo);
-  INFO(loaded.diagnostics.format());
-  REQUIRE(loaded.mission);
-  const auto built = buildModelInstance(loaded.mission, ModelOptions{});
-  INFO(built.diagnostics.format());
-  REQUIRE(built.instance);
-  auto* root = new MissionModel(built.instance);
-  root->branchDefault();
-  Gecode::Search::Options so;
-  so.stop = Gecode::Search::Stop::time(60000);
-  Gecode::DFS<MissionModel> engine(root, so);
-  delete root;
-  MissionModel* s = engine.next();
+  const auto r = test::firstPlan(file, 60000);
   if (expect == Expect::Infeasible) {
-    CHECK(s == nullptr);
-    CHECK_FALSE(engine.stopped());
-    delete s;
+    CHECK_FALSE(r.plan);
+    CHECK_FALSE(r.stopped);
     return;
   }
-  REQUIRE(s != nullptr);
-  const Plan plan = extractPlan(*s);
-  delete s;
-  const auto report = verifyPlan(*loaded.mission, plan, plan.options);
-  std::string all;
-  for (const auto& v : report.violations) all += std::string(toString(v.kind)) + ": " + v.message + "\n";
-  INFO(all);
+  REQUIRE(r.plan);
+  const auto report = verifyPlan(*r.mission, *r.plan, r.plan->options);
+  INFO(test::violationText(report));
   CHECK(report.valid());
 }
 

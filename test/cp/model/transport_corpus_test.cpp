@@ -15,6 +15,7 @@
 #include "cp/model/mission_model.hpp"
 #include "cp/plan/verifier.hpp"
 #include "orgmodel/agent_properties.hpp"
+#include "first_plan.hpp"
 #include "test_paths.hpp"
 
 using namespace redplan;
@@ -24,29 +25,12 @@ namespace {
 
 void checkTransport(const std::filesystem::path& file) {
   INFO(file.string());
-  LoadOptions lo;
-  lo.catalog = orgmodel::Catalog::fromEnvironment();
-  const auto loaded = loadMission(file, lo);
-  INFO(loaded.diagnostics.format());
-  REQUIRE(loaded.mission);
-  const Mission& m = *loaded.mission;
-  const auto built = buildModelInstance(loaded.mission, ModelOptions{});
-  INFO(built.diagnostics.format());
-  REQUIRE(built.instance);
-  auto* root = new MissionModel(built.instance);
-  root->branchDefault();
-  Gecode::Search::Options so;
-  so.stop = Gecode::Search::Stop::time(30000);
-  Gecode::DFS<MissionModel> engine(root, so);
-  delete root;
-  MissionModel* s = engine.next();
-  REQUIRE(s != nullptr);
-  const Plan plan = extractPlan(*s);
-  delete s;
+  const auto r = test::firstPlan(file, 30000);
+  REQUIRE(r.plan);
+  const Mission& m = *r.mission;
+  const Plan& plan = *r.plan;
   const auto report = verifyPlan(m, plan, plan.options);
-  std::string all;
-  for (const auto& v : report.violations) all += std::string(toString(v.kind)) + ": " + v.message + "\n";
-  INFO(all);
+  INFO(test::violationText(report));
   CHECK(report.valid());
   // Capacity on the plan itself: per leg, sum of tcon of the carried <= sum of tcap of carriers.
   const auto& model = *m.model();
