@@ -7,6 +7,8 @@
 #include <chrono>
 #include <limits>
 
+#include "search/branchers/position_choice.hpp"
+
 namespace redplan::search {
 namespace {
 
@@ -16,16 +18,7 @@ using Gecode::Int::IntView;
 
 class FlowRouteBrancher : public Gecode::Brancher {
  public:
-  class PosVal : public Gecode::Choice {
-   public:
-    int pos;  ///< index into the immobile positions
-    int val;  ///< location index
-    PosVal(const Gecode::Brancher& b, int p, int v) : Gecode::Choice(b, 2), pos(p), val(v) {}
-    void archive(Gecode::Archive& e) const override {
-      Gecode::Choice::archive(e);
-      e << pos << val;
-    }
-  };
+  using PosVal = PositionChoice;
 
   FlowRouteBrancher(Gecode::Home home, Gecode::ViewArray<IntView>& mobile, Gecode::ViewArray<IntView>& immobile,
                     Gecode::ViewArray<BoolView>& bools, propagators::FlowFeasibility::Shared shared,

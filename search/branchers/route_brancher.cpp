@@ -5,6 +5,8 @@
 
 #include <limits>
 
+#include "search/branchers/position_choice.hpp"
+
 namespace redplan::search {
 namespace {
 
@@ -13,17 +15,7 @@ using Gecode::Int::IntView;
 
 class RouteBrancher : public Gecode::Brancher {
  public:
-  /// The choice: position variable `pos` gets value `val` (alternative 0) or not (1).
-  class PosVal : public Gecode::Choice {
-   public:
-    int pos;  ///< index into the positions array
-    int val;  ///< location index
-    PosVal(const Gecode::Brancher& b, int p, int v) : Gecode::Choice(b, 2), pos(p), val(v) {}
-    void archive(Gecode::Archive& e) const override {
-      Gecode::Choice::archive(e);
-      e << pos << val;
-    }
-  };
+  using PosVal = PositionChoice;
 
   RouteBrancher(Gecode::Home home, Gecode::ViewArray<IntView>& x, int agents, int layers,
                 Gecode::SharedArray<int>& distance, int locations)
