@@ -140,6 +140,10 @@ void printSummary(const search::SolveResult& r, const search::PlannerOptions& o,
                      e.timeToBestSeconds < 0 ? std::string("-") : fmt::format("{:.2f}s", e.timeToBestSeconds),
                      e.elapsedSeconds);
   out << fmt::format("E_max: {:.3f} kWh ({})\n", r.stats.eMaxKwh, r.stats.eMaxRule);
+  if (const auto& f = r.stats.flow; f.checks + f.lpChecks + f.suggestions > 0)
+    out << fmt::format("flow: {} exact and {} LP checks failed {} nodes, {} brancher solves, {:.2f}s; "
+                       "nogoods learnt {} used {}\n",
+                       f.checks, f.lpChecks, f.failures, f.suggestions, f.seconds, f.nogoodsLearnt, f.nogoodsUsed);
   if (!r.best) return;
   const auto& p = *r.best;
   out << "timepoints:";
@@ -177,6 +181,11 @@ json summaryJson(const search::SolveResult& r, const search::PlannerOptions& o) 
                  {"time_to_best", e.timeToBestSeconds < 0 ? json(nullptr) : json(e.timeToBestSeconds)},
                  {"elapsed", e.elapsedSeconds}, {"model_seconds", r.stats.modelSeconds}};
   j["e_max"] = {{"kwh", r.stats.eMaxKwh}, {"rule", r.stats.eMaxRule}};
+  const auto& f = r.stats.flow;
+  j["flow"] = {{"checks", f.checks},           {"lp_checks", f.lpChecks},
+               {"failures", f.failures},       {"suggestions", f.suggestions},
+               {"seconds", f.seconds},         {"nogoods_learnt", f.nogoodsLearnt},
+               {"nogoods_used", f.nogoodsUsed}};
   j["plan"] = r.best ? json::parse(cp::planToJson(*r.best)) : json(nullptr);
   return j;
 }

@@ -21,6 +21,24 @@ void fillStatistics(cp::Plan& plan, const EngineStats& st) {
   plan.statistics.timeSeconds = st.elapsedSeconds;
 }
 
+/// The flow check's shared counters (every clone of `root` writes to the same ones).
+FlowStats flowStats(const cp::MissionModel& root) {
+  FlowStats out;
+  const auto& shared = root.transportFlow();
+  if (const auto& st = shared.stats) {
+    out.checks = st->checks.load();
+    out.lpChecks = st->lpChecks.load();
+    out.failures = st->failures.load();
+    out.suggestions = st->suggestions.load();
+    out.seconds = static_cast<double>(st->nanoseconds.load()) * 1e-9;
+  }
+  if (const auto& ng = shared.nogoods) {
+    out.nogoodsLearnt = ng->learnt();
+    out.nogoodsUsed = ng->used();
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string_view toString(SolveStatus s) {
@@ -123,6 +141,7 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
   DecisionVars<cp::MissionModel> decisions = missionDecisions;
   auto run = runEngine<cp::MissionModel>(root, options.search, options.seed, onSolution, decisions);
   result.stats.engine = run.stats;
+  result.stats.flow = flowStats(root);
 
   if (run.best) {
     const bool optimal = run.outcome == EngineOutcome::Complete;

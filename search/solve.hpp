@@ -31,6 +31,18 @@ std::string_view toString(SolveStatus s);  ///< "optimal" | "feasible" | "infeas
 /// The plan-file status of a solve status (ModelError has none: Unknown).
 cp::PlanStatus toPlanStatus(SolveStatus s);
 
+/// Counters of the exact transport-flow check (docs/model.md, "Transport flow in the search"),
+/// summed over every clone and thread of the run.
+struct FlowStats {
+  std::int64_t checks = 0;       ///< exact flow solves of the propagator
+  std::int64_t lpChecks = 0;     ///< LP-relaxation solves (model.flow-check = lp)
+  std::int64_t failures = 0;     ///< nodes the flow check failed
+  std::int64_t suggestions = 0;  ///< flow solves for the route brancher (cache misses)
+  double seconds = 0;            ///< wall time inside flow solves
+  std::int64_t nogoodsLearnt = 0;  ///< explanations stored (model.flow-nogoods)
+  std::int64_t nogoodsUsed = 0;    ///< nodes failed or pruned by a stored nogood
+};
+
 /// Statistics of a run.
 struct Stats {
   EngineStats engine;               ///< nodes, fails, restarts, times to first/best
@@ -39,6 +51,7 @@ struct Stats {
   int variables = 0;                ///< decision variables (ints + bools)
   std::string eMaxRule;             ///< how E_max was obtained
   double eMaxKwh = 0;               ///< the E_max used
+  FlowStats flow;                   ///< the transport-flow check (zero when it is off)
 };
 
 /// What a run produced.

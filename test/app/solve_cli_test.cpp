@@ -72,6 +72,20 @@ TEST_CASE("solve cli: a solvable mission exits 0 with an optimal plan that verif
   CHECK(v.code == 0);
 }
 
+TEST_CASE("solve cli: the flow check's counters are in --json and the summary, zero when it is off") {
+  // The payload must ride: the exact flow check runs at least once on the leaf.
+  Run on = runRedplan("solve " + tiny("one-rover-one-payload.xml") + " --time-limit 30 --json");
+  REQUIRE(on.code == 0);
+  const auto j = nlohmann::json::parse(on.out);
+  CHECK(j["flow"]["checks"].get<long>() >= 1);
+  CHECK(j["flow"]["lp_checks"] == 0);
+  Run off = runRedplan("solve " + tiny("one-rover-one-payload.xml") + " --time-limit 30 --model.flow-check off --json");
+  REQUIRE(off.code == 0);
+  CHECK(nlohmann::json::parse(off.out)["flow"]["checks"] == 0);
+  Run text = runRedplan("solve " + tiny("one-rover-one-payload.xml") + " --time-limit 30");
+  CHECK(text.out.find("\nflow: ") != std::string::npos);
+}
+
 TEST_CASE("solve cli: a proved infeasible mission exits 1 and writes status infeasible") {
   const fs::path plan = tempFile("infeasible.json");
   Run r = runRedplan("solve " + tiny("infeasible-in-time.xml") + " --time-limit 30 --json --out " + plan.string());
@@ -144,7 +158,7 @@ TEST_CASE("solve cli: a mission without requirements has nothing to plan: exit 2
 
 TEST_CASE("solve cli: bad options and bad missions exit 2 and write no plan file") {
   const fs::path plan = tempFile("bad.json");
-  for (const std::string args :
+  for (const std::string& args :
        {"solve " + tiny("one-rover-one-payload.xml") + " --threads 0 --out " + plan.string(),
         "solve " + tiny("one-rover-one-payload.xml") + " --strategy nope --out " + plan.string(),
         "solve " + tiny("one-rover-one-payload.xml") + " --weights 1,2 --out " + plan.string(),

@@ -110,6 +110,18 @@ TEST_CASE("flow check: where the check prunes, every mode and nogoods on or off 
       CHECK(cp::verifyPlan(*mission, *r.best, r.best->options).valid());
       if (!optimum) optimum = r.best->cost.cost;
       CHECK(std::abs(r.best->cost.cost - *optimum) <= 1e-6);
+      // The counters say what ran: nothing when the check is off, exact (and LP) solves when it
+      // is on, and a nogood only from a flow failure.
+      const auto& f = r.stats.flow;
+      if (mode == cp::FlowCheck::Off) {
+        CHECK(f.checks + f.lpChecks + f.failures + f.nogoodsLearnt == 0);
+      } else {
+        CHECK(f.checks > 0);
+        CHECK((mode == cp::FlowCheck::Lp) == (f.lpChecks > 0));
+        CHECK(f.seconds > 0);
+      }
+      CHECK(f.nogoodsLearnt <= f.failures);
+      if (!nogoods) CHECK(f.nogoodsLearnt + f.nogoodsUsed == 0);
     }
 }
 
