@@ -8,11 +8,20 @@
 // that doubles each time), so LNS can still prove optimality or infeasibility when the search
 // space is small enough. Complete runs never take more than half of the fails: one is only started
 // while the fails spent on them so far do not exceed those spent on neighbourhoods (measured on
-// the paper mission: without that rule the doubling budgets took over 90 % of a 300 s run). The Space needs no master()/slave() cooperation: the neighbourhood is
-// chosen here, from the decision variables the caller names.
+// the paper mission: without that rule the doubling budgets took over 90 % of a 300 s run).
+// A neighbourhood's fail budget doubles after every lnsGrowAfter neighbourhoods in a row that did
+// not improve, up to lnsMaxGrowth times lnsIterationFails, and falls back to lnsIterationFails at
+// the next improvement: where the next better plan lies deeper than a small neighbourhood reaches
+// (corpus test5: found by a 25 600-fail neighbourhood; BAB needs 400 k fails from the root), a
+// fixed budget of 200 fails repeats failing neighbourhoods until the time limit. The cap keeps
+// long stagnating runs (the paper mission) making many neighbourhoods.
+// The Space needs no master()/slave() cooperation: the neighbourhood is chosen here, from the
+// decision variables the caller names.
 #pragma once
 
 #include <gecode/int.hh>
+
+#include <algorithm>
 
 namespace redplan::search {
 
@@ -26,6 +35,9 @@ EngineResult<S> runLns(S& root, const SearchOptions& opts, std::uint64_t seed,
   std::uint64_t proofBudget = static_cast<std::uint64_t>(opts.lnsIterationFails) * 4;
   std::uint64_t sinceProof = 0;
   std::uint64_t proofFails = 0, neighbourhoodFails = 0;  // effort split (see the header comment)
+  const auto baseBudget = static_cast<std::uint64_t>(opts.lnsIterationFails);
+  std::uint64_t budget = baseBudget;  // of the next neighbourhood (grows while nothing improves)
+  std::uint64_t stale = 0;            // neighbourhoods in a row without an improvement
 
   // A complete run under the current bound; true if it exhausted its space.
   auto completeRun = [&](std::uint64_t budget) {
@@ -75,17 +87,32 @@ EngineResult<S> runLns(S& root, const SearchOptions& opts, std::uint64_t seed,
     s->constrain(*r.best);
     // A neighbourhood counts at least an eighth of its budget, so that neighbourhoods failing at once
     // (the best plan may be optimal) still make room for the complete runs that prove it.
-    const std::uint64_t minCharge = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(opts.lnsIterationFails) / 8);
+    const std::uint64_t minCharge = std::max<std::uint64_t>(1, baseBudget / 8);
+    // Count a neighbourhood without improvement; grow the budget after lnsGrowAfter of them.
+    auto noImprovement = [&] {
+      if (opts.lnsGrowAfter > 0 && ++stale >= static_cast<std::uint64_t>(opts.lnsGrowAfter)) {
+        stale = 0;
+        budget = std::min(budget * 2, baseBudget * static_cast<std::uint64_t>(opts.lnsMaxGrowth));
+      }
+    };
     if (s->status() == Gecode::SS_FAILED) {
       neighbourhoodFails += minCharge;
+      noImprovement();
       continue;
     }
-    stop.setLocalFailBudget(static_cast<std::uint64_t>(opts.lnsIterationFails));
+    stop.setLocalFailBudget(budget);
     Gecode::BAB<S> e(s.get(), o);
     const std::uint64_t before = r.stats.fails;
+    const auto solutionsBefore = r.stats.solutions;
     detail::drain(e, r, stop, onSolution, false);
     neighbourhoodFails += std::max(minCharge, r.stats.fails - before);
     stop.setLocalFailBudget(0);
+    if (r.stats.solutions > solutionsBefore) {
+      stale = 0;
+      budget = baseBudget;
+    } else {
+      noImprovement();
+    }
   }
   r.outcome = EngineOutcome::Incomplete;
   return r;

@@ -200,6 +200,11 @@ std::vector<OptionSpec> buildTable() {
                      REDPLAN_REF(search.lnsIterationFails), 1, kNoMax));
   t.push_back(intOpt({"search.lns-proof-every", "", "LNS: a complete run every N neighbourhoods (0 = never)", ""},
                      REDPLAN_REF(search.lnsProofEvery), 0, 1e6));
+  t.push_back(intOpt({"search.lns-grow-after", "",
+                      "LNS: double the neighbourhood fail limit after N neighbourhoods without improvement (0 = never)", ""},
+                     REDPLAN_REF(search.lnsGrowAfter), 0, 1e6));
+  t.push_back(intOpt({"search.lns-max-growth", "", "LNS: the neighbourhood fail limit grows to at most this multiple of lns-iteration-fails", ""},
+                     REDPLAN_REF(search.lnsMaxGrowth), 1, 1e6));
   t.push_back(boolOpt({"search.random-tie-break", "", "break variable-selection ties at random (seeded)", ""},
                       REDPLAN_REF(search.randomTieBreak)));
   t.push_back(choiceOpt({"search.branching", "branching",

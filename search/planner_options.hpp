@@ -55,6 +55,8 @@ struct SearchOptions {
   double lnsRelaxProbability = 0.3;   ///< LNS: probability that a decision is freed
   std::int64_t lnsIterationFails = 200;  ///< LNS: fail limit of one neighbourhood
   std::int64_t lnsProofEvery = 8;     ///< LNS: a complete run (doubling fail limit) every N neighbourhoods
+  std::int64_t lnsGrowAfter = 8;      ///< LNS: double the neighbourhood fail limit after N without improvement (0 = never)
+  std::int64_t lnsMaxGrowth = 128;    ///< LNS: the neighbourhood fail limit grows to at most this multiple
   bool randomTieBreak = false;        ///< break variable-selection ties at random (seeded)
   Branching branching = Branching::Staged;  ///< which branching is posted on the root
 };

@@ -131,6 +131,44 @@ TEST_CASE("engine: RBS restarts and LNS explores neighbourhoods on a knapsack of
   CHECK(lns.best->cost().val() == bruteForce(k));
 }
 
+TEST_CASE("engine: LNS proves the optimum with and without neighbourhood growth") {
+  for (std::int64_t growAfter : {0, 1, 8}) {
+    for (unsigned seed = 1; seed <= 4; ++seed) {
+      Knapsack k = randomKnapsack(seed + 20, 12);
+      KnapsackSpace root(k);
+      SearchOptions o = optionsFor(Strategy::Lns);
+      o.lnsGrowAfter = growAfter;
+      auto r = runEngine<KnapsackSpace>(root, o, seed, {}, knapsackDecisions());
+      INFO("grow-after ", growAfter, " seed ", seed);
+      REQUIRE((r.outcome == EngineOutcome::Complete));
+      CHECK(r.best->cost().val() == bruteForce(k));
+    }
+  }
+}
+
+TEST_CASE("engine: a growing neighbourhood budget reaches the optimum without complete runs") {
+  // Every decision freed and a budget that doubles after each neighbourhood without improvement:
+  // once the budget exceeds the whole tree (at most 2^13 nodes here), a neighbourhood is a full
+  // BAB under the bound and must find the optimum. Without complete runs LNS never proves it, so
+  // the run ends at the fail limit.
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    Knapsack k = randomKnapsack(seed + 40, 12);
+    KnapsackSpace root(k);
+    SearchOptions o = optionsFor(Strategy::Lns);
+    o.lnsProofEvery = 0;
+    o.lnsRelaxProbability = 1.0;
+    o.lnsIterationFails = 1;
+    o.lnsGrowAfter = 1;
+    o.lnsMaxGrowth = 1 << 14;
+    o.failLimit = 200000;
+    auto r = runEngine<KnapsackSpace>(root, o, seed, {}, knapsackDecisions());
+    INFO("seed ", seed);
+    CHECK((r.outcome == EngineOutcome::Incomplete));
+    REQUIRE(r.best != nullptr);
+    CHECK(r.best->cost().val() == bruteForce(k));
+  }
+}
+
 TEST_CASE("engine: an infeasible toy is proved infeasible by every strategy") {
   Knapsack k = randomKnapsack(3, 10);
   k.minItems = 10;

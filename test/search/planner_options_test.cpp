@@ -7,6 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <string>
+#include <vector>
 #include <set>
 
 #include "search/planner_options.hpp"
@@ -164,4 +167,69 @@ TEST_CASE("planner options: derived seeds differ per stream and repeat per seed"
   CHECK(deriveSeed(1, 0) != deriveSeed(1, 1));
   CHECK(deriveSeed(1, 0) != deriveSeed(2, 0));
 }
+}
+
+namespace {
+
+/// The printed default of an option as docs/options.md shows it (TOML literal).
+std::string documentedDefault(const OptionSpec& s) {
+  const std::string v = s.get(PlannerOptions{});
+  switch (s.kind) {
+    case OptionKind::Choice:
+    case OptionKind::Text: return "\"" + v + "\"";
+    case OptionKind::OptionalReal: return v.empty() ? "\"auto\"" : v;
+    default: return v;
+  }
+}
+
+/// Cells of a markdown table row ("| a | b |" -> {"a", "b"}), trimmed. No cell holds a '|'.
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::size_t start = line.find('|') + 1;
+  for (std::size_t bar; (bar = line.find('|', start)) != std::string::npos; start = bar + 1) {
+    std::string c = line.substr(start, bar - start);
+    const auto first = c.find_first_not_of(' ');
+    c = first == std::string::npos ? std::string() : c.substr(first, c.find_last_not_of(' ') - first + 1);
+    out.push_back(c);
+  }
+  return out;
+}
+
+std::string unquote(std::string s) {
+  if (s.size() >= 2 && s.front() == '`' && s.back() == '`') return s.substr(1, s.size() - 2);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("planner options: docs/options.md lists every option with the table's default, alias and help") {
+  std::ifstream in(redplan::test::kSourceDir / "docs" / "options.md");
+  REQUIRE(in);
+  std::map<std::string, std::vector<std::string>> rows;  // option name -> its cells
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("| `", 0) == 0) {
+      auto c = cells(line);
+      REQUIRE(c.size() == 5);
+      rows[unquote(c[0])] = c;
+    }
+  std::set<std::string> names;
+  for (const auto& s : optionTable()) {
+    INFO("option ", s.name);
+    names.insert(s.name);
+    const auto it = rows.find(s.name);
+    REQUIRE(it != rows.end());
+    const auto& c = it->second;
+    CHECK(c[1] == (s.alias.empty() ? std::string() : "--" + s.alias));
+    CHECK(unquote(c[2]) == documentedDefault(s));
+    CHECK(c[3] == s.help);
+    // The TemPl key may be followed by a remark in parentheses.
+    if (s.templKey.empty())
+      CHECK(c[4].empty());
+    else
+      CHECK(c[4].rfind(s.templKey, 0) == 0);
+  }
+  for (const auto& [name, c] : rows) {
+    INFO("documented option ", name);
+    CHECK(names.count(name) == 1);  // no row for an option that does not exist
+  }
 }
