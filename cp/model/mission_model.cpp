@@ -417,7 +417,13 @@ void MissionModel::postCost() {
     // Duration = the gaps between its layers (so it sees the legs made inside the requirement).
     IntVarArgs inside;
     for (int k = in.layerOf(req.from); k < in.layerOf(req.to); ++k) inside << gaps_[k];
-    IntVar dur(*this, 0, std::max(0, in.horizonMax));
+    // Its lower bound is stated, not left to propagation: dur = te - ts alone only gives
+    // te.min - ts.max (negative until times are fixed), and the reliability bound reads dur.min.
+    // Without it the safety bound of every open requirement was R over 0 s, so BAB could not
+    // prune a subtree whose routes were fixed and enumerated the times second by second
+    // (relay-three-sites: 1.6 M nodes in 5 s without a proof).
+    const int minActivity = std::max(1, static_cast<int>(std::ceil(sem.minActivitySeconds - 1e-9)));
+    IntVar dur(*this, std::min(minActivity, std::max(0, in.horizonMax)), std::max(0, in.horizonMax));
     if (inside.size() > 0) linear(*this, inside, IRT_EQ, dur);
     rel(*this, dur == times_[req.to] - times_[req.from]);
     propagators::reliabilityBound(*this, cnt, times_[req.from], times_[req.to], dur, reliability_[r], req.reliability, K);

@@ -4,6 +4,8 @@
 // infeasible ones are proved Infeasible; a run repeats from its seed; ψ_m = 1 never lowers safety.
 #include <doctest/doctest.h>
 
+#include <utility>
+
 #include <memory>
 #include <vector>
 
@@ -105,8 +107,12 @@ TEST_CASE("solve: infeasible tiny missions are proved infeasible") {
 }
 
 TEST_CASE("solve: DFS and a short limit give verified plans reported as feasible") {
-  auto mission = loadTiny("relay-three-sites.xml");
-  for (Strategy st : {Strategy::Dfs, Strategy::RbsLuby}) {
+  // DFS stops at its first plan on a mission bab proves at once; RBS gets 2 s on the paper
+  // mission, which no strategy proves within minutes.
+  for (auto [st, file] : {std::pair{Strategy::Dfs, std::string("tiny/relay-three-sites.xml")},
+                          std::pair{Strategy::RbsLuby, std::string("paper/lunar-transterra.xml")}}) {
+    INFO(file);
+    auto mission = loadTiny("../" + file);
     PlannerOptions o = optionsFor(st);
     o.search.timeLimitSeconds = 2;
     VerifyingObserver obs;
