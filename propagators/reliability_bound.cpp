@@ -72,6 +72,12 @@ int scaledWith(const std::vector<ReliabilityFactor>& factors, const std::vector<
   const double v = std::floor(r * resolution + 1e-9);
   return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(resolution)));
 }
+/// Whether survivalUpper tightens with the duration bound (exponential, Weibull with beta >= 1).
+bool dependsOnDuration(const std::vector<ReliabilityFactor>& factors) {
+  for (const auto& f : factors)
+    if (f.failureKind == 1 || (f.failureKind == 2 && f.beta >= 1.0 && f.eta > 0)) return true;
+  return false;
+}
 }  // namespace
 
 int scaledReliability(const std::vector<ReliabilityFactor>& factors, const std::vector<int>& n, double ts,
@@ -142,6 +148,28 @@ ExecStatus ReliabilityBound::propagate(Space& home, const ModEventDelta&) {
   GECODE_ME_CHECK(r_.lq(home, upper));
   GECODE_ME_CHECK(r_.gq(home, lower));
   if (n_.assigned() && ts_.assigned() && te_.assigned()) return home.ES_SUBSUMED(*this);
+  // Backwards: a required reliability caps the duration. The upper bound at duration lower bound
+  // d is non-increasing in d, so if it is below r.min for some d, every duration >= d is
+  // impossible; the smallest such d is found by bisection. This is what lets a cost bound that
+  // demands SAF close to 1 shorten the requirements (and with them the horizon) before the times
+  // are branched on.
+  if (r_.min() > 0 && dur_.max() > dur_.min() && dependsOnDuration(*factors_)) {
+    auto upperAt = [&](double d) {
+      return scaledWith(
+          *factors_, hi, [&](const ReliabilityFactor& f) { return f.survivalUpper(tsMin, tsMax, teMin, d); },
+          resolution_);
+    };
+    const int need = r_.min();
+    if (upperAt(dur_.max()) < need) {
+      int ok = dur_.min(), bad = dur_.max();  // upperAt(ok) >= need (ok = dur.min gives `upper`)
+      while (bad - ok > 1) {
+        const int mid = ok + (bad - ok) / 2;
+        (upperAt(mid) >= need ? ok : bad) = mid;
+      }
+      GECODE_ME_CHECK(dur_.lq(home, ok));
+      return ES_NOFIX;
+    }
+  }
   return ES_FIX;
 }
 

@@ -9,6 +9,9 @@
 // A duration view d = te - ts (its lower bound fed by the legs inside the requirement) tightens
 // the upper bound for models whose survival over a fixed length is largest at the earliest start
 // (constant, exponential, Weibull with beta >= 1): S(ts.min + d.min) / S(ts.min).
+// Backwards, for those models, r >= r.min caps d: the largest d whose upper bound still reaches
+// r.min (bisection; the bound is non-increasing in d), so a cost bound that demands high safety
+// shortens requirements before their times are branched on.
 #pragma once
 
 #include <gecode/int.hh>

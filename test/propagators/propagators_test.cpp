@@ -2,6 +2,8 @@
 // Every custom propagator against a brute-force checker on tiny domains (propagator_check.hpp).
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include <gecode/minimodel.hh>
 
 #include "propagator_check.hpp"
@@ -88,6 +90,30 @@ TEST_SUITE("propagators") {
                       return a[3] == a[2] - a[1] && a[4] == scaledReliability(one, {a[0]}, a[1], a[2], kRes);
                     },
                     400);
+  }
+
+  TEST_CASE("reliability bound: a required reliability caps the duration") {
+    // One instance with a half-life of 10 s: R(d) = 2^(-d/10) >= 0.5 exactly when d <= 10.
+    ReliabilityFactor f;
+    f.perType = {1};
+    f.failureKind = 1;
+    f.lambda = std::log(2.0) / 10.0;
+    constexpr int kRes = 1000;
+    // x = n, ts, te, dur, r
+    CheckSpace s({{1, 1}, {0, 100}, {0, 200}, {1, 200}, {500, kRes}});
+    Gecode::rel(s, s.x[3] == s.x[2] - s.x[1]);
+    reliabilityBound(s, {s.x[0]}, s.x[1], s.x[2], s.x[3], s.x[4], {f}, kRes);
+    REQUIRE(s.status() != Gecode::SS_FAILED);
+    CHECK(s.x[3].max() == 10);
+    CHECK(s.x[2].max() == 110);  // through dur = te - ts
+    // A constant model does not depend on the duration: nothing is cut.
+    ReliabilityFactor c;
+    c.perType = {1};
+    c.p = 0.1;
+    CheckSpace t({{1, 1}, {0, 100}, {0, 200}, {1, 200}, {500, kRes}});
+    reliabilityBound(t, {t.x[0]}, t.x[1], t.x[2], t.x[3], t.x[4], {c}, kRes);
+    REQUIRE(t.status() != Gecode::SS_FAILED);
+    CHECK(t.x[3].max() == 200);
   }
 
   TEST_CASE("reliability bound: the paper's SherpaTT example gives 0.8125") {
