@@ -277,6 +277,9 @@ std::vector<OptionSpec> buildTable() {
                       REDPLAN_REF(model.flowNogoods)));
   t.push_back(boolOpt({"model.symmetry-breaking", "", "lex-order interchangeable agents", ""},
                       REDPLAN_REF(model.symmetryBreaking)));
+  t.push_back(boolOpt({"model.agent-sequencing", "",
+                       "an agent serving two requirements needs its travel time between them (bound)", ""},
+                      REDPLAN_REF(model.agentSequencing)));
   t.push_back(intOpt({"model.horizon-max", "", "upper bound of every timepoint in seconds (0 = derived)", ""},
                      REDPLAN_REF(model.horizonMaxSeconds), 0, 2e9));
   t.push_back(intOpt({"model.safety-resolution", "", "SAF is an integer in [0, this]", ""},

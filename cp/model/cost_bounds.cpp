@@ -191,6 +191,27 @@ IntVar postCostBounds(MissionModel& m) {
         rel(m, m.times()[in.layerOrder[static_cast<std::size_t>(k)]] >= when);
       }
     }
+    // Agent sequencing: an agent serving r1 and then r2 (at another location, r2 starting at or
+    // after r1's last layer) travels between them, so tau(r2.from) - tau(r1.to) >= its shortest
+    // travel l1 -> l2. Once assignments are fixed this bounds the horizon before any route is
+    // branched; the per-gap leg timing only sees travel between consecutive fixed positions.
+    if (in.options.agentSequencing) {
+      const auto closure = travelClosureSeconds(in);
+      for (int a = 0; a < A; ++a) {
+        const auto& d = closure[static_cast<std::size_t>(in.agents[static_cast<std::size_t>(a)].type)];
+        for (int r1 = 0; r1 < R; ++r1)
+          for (int r2 = 0; r2 < R; ++r2) {
+            const auto& q1 = in.requirements[static_cast<std::size_t>(r1)];
+            const auto& q2 = in.requirements[static_cast<std::size_t>(r2)];
+            if (r1 == r2 || q1.location == q2.location || in.layerOf(q1.to) > in.layerOf(q2.from)) continue;
+            const int travel = std::min(cap, d[static_cast<std::size_t>(q1.location * L + q2.location)]);
+            if (travel <= 0) continue;
+            BoolVar both = expr(m, m.assigned(r1, a) && m.assigned(r2, a));
+            linear(m, IntArgs({1, -1}), IntVarArgs({m.times()[q2.from], m.times()[q1.to]}), IRT_GQ, travel,
+                   Reify(both, RM_IMP));
+          }
+      }
+    }
     // (Pairwise layer bounds tau_j - tau_i >= closure(pos_i, pos_j) for every agent were measured
     // too: 3000 element constraints on the paper mission cost 5x the nodes per second and moved
     // no bound, so they are not posted.)

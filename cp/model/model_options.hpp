@@ -31,6 +31,7 @@ struct ModelOptions {
   int psiImmobile = 0;           ///< ψ_¬m: same for immobile agents
   RouteFormulation formulation = RouteFormulation::Layered;  ///< see docs/model.md
   bool symmetryBreaking = true;  ///< lex-order interchangeable agents (same type, same start)
+  bool agentSequencing = true;   ///< travel between two requirements one agent serves bounds their times
   int horizonMaxSeconds = 0;     ///< upper bound on every timepoint [s]; 0: derived (docs/model.md)
   int safetyResolution = 100000; ///< SAF is an integer in [0, safetyResolution]
   int costResolution = 1000000;  ///< cost units per unit of the real-valued cost (docs/model.md)
