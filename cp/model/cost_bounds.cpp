@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "cp/model/mission_model.hpp"
+#include "propagators/layer_distance.hpp"
 
 namespace redplan::cp {
 
@@ -149,7 +150,7 @@ long long missionPowerFloor(const ModelInstance& in) {
   return best;
 }
 
-IntVar postCostBounds(MissionModel& m) {
+IntVar postCostBounds(MissionModel& m, const IntVarArgs& durations) {
   const auto& in = m.instance();
   const int R = static_cast<int>(in.requirements.size()), T = static_cast<int>(in.types.size());
   const int A = static_cast<int>(in.agents.size()), K = static_cast<int>(in.layerOrder.size());
@@ -197,6 +198,8 @@ IntVar postCostBounds(MissionModel& m) {
     // branched; the per-gap leg timing only sees travel between consecutive fixed positions.
     if (in.options.agentSequencing) {
       const auto closure = travelClosureSeconds(in);
+      propagators::LayerDistanceData facts;
+      BoolVarArgs factBools;
       for (int a = 0; a < A; ++a) {
         const auto& d = closure[static_cast<std::size_t>(in.agents[static_cast<std::size_t>(a)].type)];
         for (int r1 = 0; r1 < R; ++r1)
@@ -209,8 +212,17 @@ IntVar postCostBounds(MissionModel& m) {
             BoolVar both = expr(m, m.assigned(r1, a) && m.assigned(r2, a));
             linear(m, IntArgs({1, -1}), IntVarArgs({m.times()[q2.from], m.times()[q1.to]}), IRT_GQ, travel,
                    Reify(both, RM_IMP));
+            facts.facts.push_back({in.layerOf(q1.to), in.layerOf(q2.from), travel});
+            factBools << both;
           }
       }
+      // The same facts bound the durations that contain them (the reliability bound reads those).
+      for (int r = 0; r < R && r < durations.size(); ++r) {
+        const auto& q = in.requirements[static_cast<std::size_t>(r)];
+        facts.intervals.emplace_back(in.layerOf(q.from), in.layerOf(q.to));
+      }
+      if (factBools.size() > 0 && durations.size() == R && m.gaps().size() == K - 1)
+        propagators::layerDistance(m, m.gaps(), factBools, durations, std::move(facts));
     }
     // (Pairwise layer bounds tau_j - tau_i >= closure(pos_i, pos_j) for every agent were measured
     // too: 3000 element constraints on the paper mission cost 5x the nodes per second and moved

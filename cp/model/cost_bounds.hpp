@@ -51,7 +51,9 @@ inline constexpr int kUnreachableSeconds = 1 << 29;
 
 /// Post the bounds above into the model (time bounds on times(); per-layer power rows) and return
 /// the power-floor variable f (f = sum of floor power of the used agents, f <= true power) for the
-/// energy bound. Layered formulation: also tau(layer k) >= earliest arrival at position(a, k).
-[[nodiscard]] Gecode::IntVar postCostBounds(MissionModel& model);
+/// energy bound. Layered formulation: also tau(layer k) >= earliest arrival at position(a, k), and
+/// with agent sequencing the travel between two requirements of one agent, on the times and (layer
+/// distance, propagators/layer_distance.hpp) on `durations` (per requirement, = te - ts).
+[[nodiscard]] Gecode::IntVar postCostBounds(MissionModel& model, const Gecode::IntVarArgs& durations);
 
 }  // namespace redplan::cp

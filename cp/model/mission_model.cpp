@@ -410,6 +410,7 @@ void MissionModel::postCost() {
   const int K = in.options.safetyResolution;
   // Reliability per requirement and SAF over the satisfied ones.
   IntVarArgs safIn;
+  IntVarArgs durations;  // per requirement, for the layer-distance bound (cost_bounds)
   for (int r = 0; r < R; ++r) {
     const auto& req = in.requirements[static_cast<std::size_t>(r)];
     IntVarArgs cnt;
@@ -425,6 +426,7 @@ void MissionModel::postCost() {
     const int minActivity = std::max(1, static_cast<int>(std::ceil(sem.minActivitySeconds - 1e-9)));
     IntVar dur(*this, std::min(minActivity, std::max(0, in.horizonMax)), std::max(0, in.horizonMax));
     if (inside.size() > 0) linear(*this, inside, IRT_EQ, dur);
+    durations << dur;
     rel(*this, dur == times_[req.to] - times_[req.from]);
     propagators::reliabilityBound(*this, cnt, times_[req.from], times_[req.to], dur, reliability_[r], req.reliability, K);
     IntVar s(*this, 0, K);
@@ -451,7 +453,7 @@ void MissionModel::postCost() {
   const double scale = std::abs(sem.alpha) * res / (3.6e6 * std::max(1e-12, in.eMaxKwh));
   energyTerm_ = IntVar(*this, 0, Int::Limits::max);
   // Horizon and power lower bounds (cp/model/cost_bounds.hpp) make the energy term bite early.
-  IntVar powerFloor = postCostBounds(*this);
+  IntVar powerFloor = postCostBounds(*this, durations);
   propagators::energyBound(*this, used_, horizon_, energyTerm_, watts, scale, powerFloor);
   // cost = sign(alpha) * e + sum_r bcoef * sat_r + ecoef * SAF  (units of 1/costResolution)
   const int bcoef = R > 0 ? static_cast<int>(std::lround(sem.beta * res / R)) : 0;

@@ -42,6 +42,8 @@ class MissionModel : public Gecode::IntMinimizeSpace {
 
   /// tau per timepoint [s] (index = timepoint index).
   [[nodiscard]] const Gecode::IntVarArray& times() const { return times_; }
+  /// tau(layer k+1) - tau(layer k), k = 0..layers-2 [s].
+  [[nodiscard]] const Gecode::IntVarArray& gaps() const { return gaps_; }
   /// tau of the last layer = horizon H [s].
   [[nodiscard]] Gecode::IntVar horizon() const { return horizon_; }
   /// Chosen composition (type counts) per requirement: row-major requirements x types.
