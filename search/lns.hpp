@@ -40,10 +40,10 @@ EngineResult<S> runLns(S& root, const SearchOptions& opts, std::uint64_t seed,
   std::uint64_t stale = 0;            // neighbourhoods in a row without an improvement
 
   // A complete run under the current bound; true if it exhausted its space.
-  auto completeRun = [&](std::uint64_t budget) {
+  auto completeRun = [&](std::uint64_t failBudget) {
     std::unique_ptr<S> s(static_cast<S*>(root.clone()));
     if (r.best) s->constrain(*r.best);
-    stop.setLocalFailBudget(budget);
+    stop.setLocalFailBudget(failBudget);
     Gecode::BAB<S> e(s.get(), o);
     const std::uint64_t before = r.stats.fails;
     bool stopped = detail::drain(e, r, stop, onSolution, false);
