@@ -38,6 +38,16 @@ EngineResult<S> runLns(S& root, const SearchOptions& opts, std::uint64_t seed,
   const auto baseBudget = static_cast<std::uint64_t>(opts.lnsIterationFails);
   std::uint64_t budget = baseBudget;  // of the next neighbourhood (grows while nothing improves)
   std::uint64_t stale = 0;            // neighbourhoods in a row without an improvement
+  // A neighbourhood counts at least an eighth of the base budget, so that neighbourhoods failing at
+  // once (the best plan may be optimal) still make room for the complete runs that prove it.
+  const std::uint64_t minCharge = std::max<std::uint64_t>(1, baseBudget / 8);
+  // Count a neighbourhood without improvement; grow the budget after lnsGrowAfter of them.
+  auto noImprovement = [&] {
+    if (opts.lnsGrowAfter > 0 && ++stale >= static_cast<std::uint64_t>(opts.lnsGrowAfter)) {
+      stale = 0;
+      budget = std::min(budget * 2, baseBudget * static_cast<std::uint64_t>(opts.lnsMaxGrowth));
+    }
+  };
 
   // A complete run under the current bound; true if it exhausted its space.
   auto completeRun = [&](std::uint64_t failBudget) {
@@ -85,16 +95,6 @@ EngineResult<S> runLns(S& root, const SearchOptions& opts, std::uint64_t seed,
     Gecode::relax(*s, xi, bi, rnd, opts.lnsRelaxProbability);
     Gecode::relax(*s, xb, bb, rnd, opts.lnsRelaxProbability);
     s->constrain(*r.best);
-    // A neighbourhood counts at least an eighth of its budget, so that neighbourhoods failing at once
-    // (the best plan may be optimal) still make room for the complete runs that prove it.
-    const std::uint64_t minCharge = std::max<std::uint64_t>(1, baseBudget / 8);
-    // Count a neighbourhood without improvement; grow the budget after lnsGrowAfter of them.
-    auto noImprovement = [&] {
-      if (opts.lnsGrowAfter > 0 && ++stale >= static_cast<std::uint64_t>(opts.lnsGrowAfter)) {
-        stale = 0;
-        budget = std::min(budget * 2, baseBudget * static_cast<std::uint64_t>(opts.lnsMaxGrowth));
-      }
-    };
     if (s->status() == Gecode::SS_FAILED) {
       neighbourhoodFails += minCharge;
       noImprovement();

@@ -217,12 +217,10 @@ IntVar postCostBounds(MissionModel& m, const IntVarArgs& durations) {
           }
       }
       // The same facts bound the durations that contain them (the reliability bound reads those).
-      for (int r = 0; r < R && r < durations.size(); ++r) {
-        const auto& q = in.requirements[static_cast<std::size_t>(r)];
-        facts.intervals.emplace_back(in.layerOf(q.from), in.layerOf(q.to));
-      }
-      if (factBools.size() > 0 && durations.size() == R && m.gaps().size() == K - 1)
+      if (factBools.size() > 0 && durations.size() == R) {
+        for (const auto& q : in.requirements) facts.intervals.emplace_back(in.layerOf(q.from), in.layerOf(q.to));
         propagators::layerDistance(m, m.gaps(), factBools, durations, std::move(facts));
+      }
     }
     // (Pairwise layer bounds tau_j - tau_i >= closure(pos_i, pos_j) for every agent were measured
     // too: 3000 element constraints on the paper mission cost 5x the nodes per second and moved

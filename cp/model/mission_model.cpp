@@ -20,6 +20,12 @@ namespace redplan::cp {
 using namespace Gecode;
 
 namespace {
+
+/// The shortest a requirement may last [s]: min-activity, and at least 1 s (from < to).
+int requirementMinSeconds(const SemanticOptions& sem) {
+  return std::max(1, static_cast<int>(std::ceil(sem.minActivitySeconds - 1e-9)));
+}
+
 int nReq(const ModelInstance& in) { return static_cast<int>(in.requirements.size()); }
 int nTypes(const ModelInstance& in) { return static_cast<int>(in.types.size()); }
 int nAgents(const ModelInstance& in) { return static_cast<int>(in.agents.size()); }
@@ -115,7 +121,7 @@ void MissionModel::postTime() {
     if (d.min >= 0) rel(*this, times_[d.to] - times_[d.from] >= static_cast<int>(std::min<long long>(d.min, Int::Limits::max)));
     if (d.max >= 0) rel(*this, times_[d.to] - times_[d.from] <= static_cast<int>(std::min<long long>(d.max, Int::Limits::max)));
   }
-  const int minActivity = std::max(1, static_cast<int>(std::ceil(sem.minActivitySeconds - 1e-9)));
+  const int minActivity = requirementMinSeconds(sem);
   for (const auto& r : in.requirements) rel(*this, times_[r.to] - times_[r.from] >= minActivity);
   horizon_ = times_[in.layerOrder[static_cast<std::size_t>(K - 1)]];
 }
@@ -423,8 +429,7 @@ void MissionModel::postCost() {
     // Without it the safety bound of every open requirement was R over 0 s, so BAB could not
     // prune a subtree whose routes were fixed and enumerated the times second by second
     // (relay-three-sites: 1.6 M nodes in 5 s without a proof).
-    const int minActivity = std::max(1, static_cast<int>(std::ceil(sem.minActivitySeconds - 1e-9)));
-    IntVar dur(*this, std::min(minActivity, std::max(0, in.horizonMax)), std::max(0, in.horizonMax));
+    IntVar dur(*this, std::min(requirementMinSeconds(sem), std::max(0, in.horizonMax)), std::max(0, in.horizonMax));
     if (inside.size() > 0) linear(*this, inside, IRT_EQ, dur);
     durations << dur;
     rel(*this, dur == times_[req.to] - times_[req.from]);

@@ -30,10 +30,10 @@ int indexOf(const std::vector<std::string>& names, const std::string& n) {
   return it == names.end() ? -1 : static_cast<int>(it - names.begin());
 }
 
+int sequenced = 0;  // agent-sequencing facts checked by checkBoundsHold (all test cases)
+
 /// Checks every bound of the instance on one valid plan (E and H as the verifier scores them);
 /// returns the number of facts checked.
-int sequenced = 0;  // agent-sequencing facts checked (all test cases)
-
 int checkBoundsHold(const cp::ModelInstance& in, const cp::Mission& mission, const cp::Plan& plan) {
   const auto report = cp::verifyPlan(mission, plan, plan.options);
   REQUIRE(report.valid());
@@ -91,17 +91,6 @@ int checkBoundsHold(const cp::ModelInstance& in, const cp::Mission& mission, con
   return checked;
 }
 
-}  // namespace
-
-/// Generated tiny mission `seed`, loaded.
-std::shared_ptr<const cp::Mission> loadGenerated(std::uint32_t seed, const test::TinyMission& tiny) {
-  cp::LoadOptions load;
-  load.catalog = orgmodel::Catalog::fromEnvironment();
-  auto loaded = cp::loadMissionText(tiny.xml, "tiny-" + std::to_string(seed) + ".xml", load);
-  REQUIRE(loaded.mission);
-  return loaded.mission;
-}
-
 /// A mission of missions/ (path relative to it), loaded.
 std::shared_ptr<const cp::Mission> loadBundled(const std::string& relative) {
   cp::LoadOptions load;
@@ -109,48 +98,6 @@ std::shared_ptr<const cp::Mission> loadBundled(const std::string& relative) {
   auto loaded = cp::loadMission(test::kMissionsDir / relative, load);
   REQUIRE(loaded.mission);
   return loaded.mission;
-}
-
-/// BAB with a 30 s safety limit (the tiny missions are proved in milliseconds).
-search::PlannerOptions babOptions() {
-  search::PlannerOptions options;
-  options.search.strategy = search::Strategy::Bab;
-  options.search.timeLimitSeconds = 30;
-  return options;
-}
-
-TEST_SUITE("search") {
-TEST_CASE("cost bounds: arrival, start and power bounds hold on enumerated and solved plans of tiny missions") {
-  int plans = 0, facts = 0, positive = 0;
-  for (std::uint32_t seed = 1; seed <= 30; ++seed) {
-    const test::TinyMission tiny = test::generateTinyMission(seed);
-    INFO("seed ", seed);
-    const auto mission = loadGenerated(seed, tiny);
-    const search::PlannerOptions options = babOptions();
-    auto built = cp::buildModelInstance(mission, options.model);
-    REQUIRE(built.instance);
-    const auto& in = *built.instance;
-    for (const auto s : cp::requirementStartBounds(in, cp::earliestArrivalSeconds(in))) positive += s > 0;
-    const auto solved = search::solve(mission, options);
-    test::ExhaustiveEnumerator enumerator(*mission, tiny.timeline,
-                                          solved.best ? solved.best->options : cp::SemanticOptions{});
-    const auto reference = enumerator.run();
-    if (reference.best) {
-      facts += checkBoundsHold(in, *mission, *reference.best);
-      ++plans;
-    }
-    if (solved.best) {
-      facts += checkBoundsHold(in, *mission, *solved.best);
-      ++plans;
-      // The root bound (with these bounds in the energy term) never exceeds the optimum.
-      CHECK(solved.stats.rootBound <= solved.best->cost.cost + 1e-4);
-    }
-  }
-  MESSAGE(plans, " plans, ", facts, " bound facts checked; ", positive, " requirement start bounds > 0; ",
-          sequenced, " agent-sequencing facts");
-  CHECK(plans >= 40);
-  CHECK(sequenced > 0);  // some agent serves two requirements at different locations
-  CHECK(positive > 0);  // the start bounds are not all trivial on this set
 }
 
 /// Fix the plan's assignments in a fresh root of `instance` and count the agent-sequencing facts
@@ -195,36 +142,53 @@ std::pair<int, int> sequencingAfterAssignment(const std::shared_ptr<const cp::Mo
   return {established, all};
 }
 
-TEST_CASE("cost bounds: agent sequencing bounds the times as soon as the assignments are fixed") {
-  int on = 0, off = 0, all = 0;
+}  // namespace
+
+TEST_SUITE("search") {
+TEST_CASE("cost bounds: arrival, start and power bounds hold on enumerated and solved plans of tiny missions") {
+  int plans = 0, facts = 0, positive = 0;
   for (std::uint32_t seed = 1; seed <= 30; ++seed) {
     const test::TinyMission tiny = test::generateTinyMission(seed);
     INFO("seed ", seed);
-    const auto mission = loadGenerated(seed, tiny);
-    const search::PlannerOptions options = babOptions();
+    cp::LoadOptions load;
+    load.catalog = orgmodel::Catalog::fromEnvironment();
+    auto loaded = cp::loadMissionText(tiny.xml, "tiny-" + std::to_string(seed) + ".xml", load);
+    REQUIRE(loaded.mission);
+    const auto& mission = loaded.mission;
+    search::PlannerOptions options;
+    options.search.strategy = search::Strategy::Bab;
+    options.search.timeLimitSeconds = 30;
+    auto built = cp::buildModelInstance(mission, options.model);
+    REQUIRE(built.instance);
+    const auto& in = *built.instance;
+    for (const auto s : cp::requirementStartBounds(in, cp::earliestArrivalSeconds(in))) positive += s > 0;
     const auto solved = search::solve(mission, options);
-    if (!solved.best) continue;
-    for (bool sequencing : {true, false}) {
-      cp::ModelOptions mo = options.model;
-      mo.agentSequencing = sequencing;
-      auto built = cp::buildModelInstance(mission, mo);
-      REQUIRE(built.instance);
-      const auto [established, facts] = sequencingAfterAssignment(built.instance, *solved.best);
-      (sequencing ? on : off) += established;
-      if (sequencing) {
-        CHECK(established == facts);  // every fact holds on the minima: the constraint propagated
-        all += facts;
-      }
+    test::ExhaustiveEnumerator enumerator(*mission, tiny.timeline,
+                                          solved.best ? solved.best->options : cp::SemanticOptions{});
+    const auto reference = enumerator.run();
+    if (reference.best) {
+      facts += checkBoundsHold(in, *mission, *reference.best);
+      ++plans;
+    }
+    if (solved.best) {
+      facts += checkBoundsHold(in, *mission, *solved.best);
+      ++plans;
+      // The root bound (with these bounds in the energy term) never exceeds the optimum.
+      CHECK(solved.stats.rootBound <= solved.best->cost.cost + 1e-4);
     }
   }
-  MESSAGE(all, " sequencing facts; established without the constraint: ", off);
-  CHECK(all > 0);
-  CHECK(on == all);
+  MESSAGE(plans, " plans, ", facts, " bound facts checked; ", positive, " requirement start bounds > 0; ",
+          sequenced, " agent-sequencing facts");
+  CHECK(plans >= 40);
+  CHECK(sequenced > 0);  // some agent serves two requirements at different locations
+  CHECK(positive > 0);  // the start bounds are not all trivial on this set
 }
 
 TEST_CASE("cost bounds: on the paper mission agent sequencing establishes what the per-gap bounds do not") {
   // Payloads serve requirements several layers apart with free positions between them: leg
   // timing sees travel only between consecutive fixed positions, sequencing sees it at once.
+  // (On the generated tiny missions the per-gap bounds already establish every such fact, so
+  // they cannot show the difference.)
   const auto mission = loadBundled("paper/lunar-transterra.xml");
   search::PlannerOptions options;
   options.search.strategy = search::Strategy::Lns;

@@ -19,14 +19,17 @@ using namespace redplan::search;
 
 namespace {
 
-std::shared_ptr<const cp::Mission> loadTiny(const std::string& file) {
+/// A bundled mission, path relative to missions/.
+std::shared_ptr<const cp::Mission> loadBundled(const std::string& relative) {
   cp::LoadOptions options;
   options.catalog = orgmodel::Catalog::fromEnvironment();
-  auto result = cp::loadMission(test::kMissionsDir / "tiny" / file, options);
+  auto result = cp::loadMission(test::kMissionsDir / relative, options);
   INFO(result.diagnostics.format());
   REQUIRE(result.mission);
   return result.mission;
 }
+
+std::shared_ptr<const cp::Mission> loadTiny(const std::string& file) { return loadBundled("tiny/" + file); }
 
 std::string violations(const cp::VerificationReport& r) {
   std::string all;
@@ -112,7 +115,7 @@ TEST_CASE("solve: DFS and a short limit give verified plans reported as feasible
   for (auto [st, file] : {std::pair{Strategy::Dfs, std::string("tiny/relay-three-sites.xml")},
                           std::pair{Strategy::RbsLuby, std::string("paper/lunar-transterra.xml")}}) {
     INFO(file);
-    auto mission = loadTiny("../" + file);
+    auto mission = loadBundled(file);
     PlannerOptions o = optionsFor(st);
     o.search.timeLimitSeconds = 2;
     VerifyingObserver obs;
