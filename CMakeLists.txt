@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # redplan — planner for reconfigurable multi-robot missions.
-# One static library per folder; the link graph is the dependency graph (docs/architecture.md):
+# One static library per folder; the link graph is the dependency graph (docs/design/architecture.md):
 #   common -> orgmodel -> cp/mission -> cp/temporal -> cp/plan -> flow -> propagators -> cp/model -> search -> app
 cmake_minimum_required(VERSION 3.25)
 project(redplan VERSION 0.1.0 LANGUAGES CXX)

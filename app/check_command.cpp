@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/command_registry.hpp"
+#include "app/explanation_output.hpp"
 #include "app/mission_options.hpp"
 #include "cp/temporal/instance.hpp"
 
@@ -195,14 +196,23 @@ json toJson(const cp::Instance& inst) {
 ExitCode runCheck(const CheckArgs& args) {
   const auto inst = loadInstanceOrReport(args.mission, std::cerr);
   if (!inst) return ExitCode::BadInput;
-  if (args.json) std::cout << toJson(*inst).dump(2) << "\n";
-  else printText(*inst, std::cout);
-  return ExitCode::Ok;
+  // Requirements nothing can meet are reported here too, so that a mission is not found infeasible
+  // only after a search (exit 1: the mission is well-formed, but has no plan).
+  const auto reasons = cp::reasonsBeforeSearch(inst->mission());
+  for (const auto& r : reasons) std::cerr << Diagnostic{Severity::Error, r.pos, r.message}.format() << "\n";
+  if (args.json) {
+    auto j = toJson(*inst);
+    j["explanation"] = explanationJson(reasons);
+    std::cout << j.dump(2) << "\n";
+  } else {
+    printText(*inst, std::cout);
+  }
+  return reasons.empty() ? ExitCode::Ok : ExitCode::NegativeResult;
 }
 
 const CommandRegistration kRegistration(20, [](CLI::App& root, ExitCode& code) {
   auto args = std::make_shared<CheckArgs>();
-  auto* cmd = root.add_subcommand("check", "validate a mission and print its summary (exit 2 on bad input)");
+  auto* cmd = root.add_subcommand("check", "validate a mission and print its summary (exit 1 if a requirement cannot be met, 2 on bad input)");
   addMissionOptions(*cmd, args->mission);
   cmd->add_flag("--json", args->json, "print the summary as JSON");
   cmd->callback([args, &code] { code = runCheck(*args); });

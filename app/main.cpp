@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "app/command_registry.hpp"
 #include "common/version.hpp"
@@ -28,8 +30,21 @@ int main(int argc, char** argv) {
   std::stable_sort(registry.begin(), registry.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   for (auto& [order, factory] : registry) factory(cli, code);
+  // One syntax for booleans everywhere: `--x true|false` means `--x=true|false`. CLI11 reads the
+  // second form for flags only, and for options taking a value both are the same.
+  std::vector<std::string> args;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    const std::string next = i + 1 < argc ? argv[i + 1] : "";
+    if (a.rfind("--", 0) == 0 && a.size() > 2 && a.find('=') == std::string::npos && (next == "true" || next == "false")) {
+      a += "=" + next;
+      ++i;
+    }
+    args.push_back(std::move(a));
+  }
+  std::reverse(args.begin(), args.end());  // CLI11 reads a vector from the back
   try {
-    cli.parse(argc, argv);
+    cli.parse(args);
   } catch (const CLI::ParseError& e) {
     const int rc = cli.exit(e);
     // usage errors are bad input; --help/--version exit 0

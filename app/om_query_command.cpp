@@ -297,7 +297,7 @@ ExitCode runConvert(const ConvertArgs& args) {
 }
 
 const CommandRegistration kRegistration(21, [](CLI::App& root, ExitCode& code) {
-  auto& om = subcommandGroup(root, "om", "organisation model: show, query, convert");
+  auto& om = subcommandGroup(root, "om", "organisation model: show, query, mapping, convert");
 
   auto* query = om.add_subcommand("query", "support, efficacy, reliability and saturation bounds of a general agent");
   auto qa = std::make_shared<QueryArgs>();

@@ -134,7 +134,7 @@ ExitCode runShow(const ShowOptions& opt) {
 }
 
 const CommandRegistration kRegistration(20, [](CLI::App& root, ExitCode& code) {
-  auto& om = subcommandGroup(root, "om", "organisation model: show, query, convert");
+  auto& om = subcommandGroup(root, "om", "organisation model: show, query, mapping, convert");
   auto* show = om.add_subcommand("show", "print the inferred organisation model (types, resources, functionalities)");
   auto opt = std::make_shared<ShowOptions>();
   show->add_option("MODEL", opt->model, "model file (.owl/.rdf/.ttl/.toml) or ontology IRI")->required();

@@ -10,6 +10,7 @@
 // Exit codes: 0 plan found, 1 proved infeasible, 2 bad input, 3 limit reached without a plan.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -17,9 +18,11 @@
 #include <set>
 
 #include "app/command_registry.hpp"
+#include "app/explanation_output.hpp"
 #include "app/mission_options.hpp"
 #include "common/version.hpp"
 #include "cp/mission/mission_reader.hpp"
+#include "cp/plan/mission_time.hpp"
 #include "cp/plan/plan_json.hpp"
 #include "search/solve.hpp"
 
@@ -146,8 +149,13 @@ void printSummary(const search::SolveResult& r, const search::PlannerOptions& o,
                        f.checks, f.lpChecks, f.failures, f.suggestions, f.seconds, f.nogoodsLearnt, f.nogoodsUsed);
   if (!r.best) return;
   const auto& p = *r.best;
+  out << "SAT: share of requirements met; SAF: lowest probability that a requirement's agents keep working "
+         "until its end; E: energy of the agents taking part; E_max: the reference energy E is divided by "
+         "(docs/semantics.md, section 4)\n";
+  auto byTime = p.times;
+  std::stable_sort(byTime.begin(), byTime.end(), [](const auto& a, const auto& b) { return a.time < b.time; });
   out << "timepoints:";
-  for (const auto& t : p.times) out << fmt::format(" {}={:.0f}s", t.name, t.time);
+  for (const auto& t : byTime) out << fmt::format(" {}={:.0f}s ({})", t.name, t.time, cp::missionTime(t.time));
   out << "\nrequirements:\n";
   for (const auto& q : p.requirements)
     out << fmt::format("  r{} {} [{}, {}]{}: {} (R = {:.4f})\n", q.id, q.location, q.from, q.to,
@@ -213,7 +221,10 @@ ExitCode runSolve(const SolveArgs& args) {
     return ExitCode::BadInput;
   }
   std::cerr << diags.format();  // warnings (e.g. TemPl keys without meaning)
-  if (args.printOptions) std::cout << search::printOptions(o) << "\n";
+  if (args.printOptions) {  // print and stop: the output is meant to become a --config file
+    std::cout << search::printOptions(o) << "\n";
+    return ExitCode::Ok;
+  }
 
   Diagnostics loadDiags;
   auto load = toLoadOptions(args.mission, loadDiags);
@@ -239,10 +250,19 @@ ExitCode runSolve(const SolveArgs& args) {
     const cp::Plan plan = result.best ? *result.best : emptyPlan(result, o, args.mission.mission);
     if (!cp::writePlanFile(o.output.planFile, plan, d)) std::cerr << d.format();
   }
-  if (o.output.json)
-    std::cout << summaryJson(result, o).dump(2) << "\n";
-  else
+  std::optional<search::Explanation> why;
+  if (result.status == search::SolveStatus::Infeasible)
+    why = search::explainInfeasible(*loaded.mission, o, {}, [&](const std::string& line) {
+      if (o.output.progress) std::cerr << line << "\n";
+    });
+  if (o.output.json) {
+    auto j = summaryJson(result, o);
+    if (why) j["explanation"] = explanationJson(why->items);
+    std::cout << j.dump(2) << "\n";
+  } else {
     printSummary(result, o, std::cout);
+    if (why) printExplanation(*why, std::cout);
+  }
   switch (result.status) {
     case search::SolveStatus::Optimal:
     case search::SolveStatus::Feasible: return ExitCode::Ok;
@@ -260,7 +280,7 @@ const CommandRegistration kRegistration(30, [](CLI::App& root, ExitCode& code) {
   addMissionOptions(*cmd, args->mission);
   cmd->add_option("--config", args->config, "options file: TOML (see --print-options) or an upstream TemPl configuration XML");
   cmd->add_option("--weights", args->weights, "cost weights alpha,beta,epsilon (default 1,-100,-10)");
-  cmd->add_flag("--print-options", args->printOptions, "print the effective options (TOML) on stdout before solving");
+  cmd->add_flag("--print-options", args->printOptions, "print the effective options (TOML, usable as --config FILE) on stdout and exit");
   addTableOptions(*cmd, *args);
   cmd->callback([args, &code] { code = runSolve(*args); });
 });

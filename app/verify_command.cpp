@@ -49,14 +49,17 @@ void addSemanticOverrideOptions(CLI::App& cmd, cp::SemanticOverrides& o) {
                "one leg per timepoint slot");
   cmd.add_option("--min-activity", o.minActivitySeconds, "minimum duration of every requirement [s]");
   cmd.add_option("--rho", o.rho, "reconfiguration formula: paper|upstream");
-  cmd.add_option("--templ-compat", o.templCompat, "upstream readings of min/max-card and min/max-distinct (true|false)");
-  cmd.add_option("--allow-partial", o.allowPartial, "requirements may be left unsatisfied (true|false)");
+  // Booleans as in solve: --x, --x=true|false, --x true|false (app/main.cpp joins the last form).
+  cmd.add_flag_function("--templ-compat", [&o](std::int64_t n) { o.templCompat = n > 0; },
+                        "upstream readings of min/max-card and min/max-distinct");
+  cmd.add_flag_function("--allow-partial", [&o](std::int64_t n) { o.allowPartial = n > 0; },
+                        "requirements may be left unsatisfied");
   cmd.add_option("--alpha", o.alpha, "weight of E/E_max (default 1)");
   cmd.add_option("--beta", o.beta, "weight of SAT (default -100)");
   cmd.add_option("--epsilon", o.epsilon, "weight of SAF (default -10)");
-  cmd.add_option("--e-max", o.eMaxKwh, "E_max [kWh] (default: derived from the mission, docs/plan-format.md)");
+  cmd.add_option("--energy-max,--e-max", o.eMaxKwh, "E_max [kWh] (default: derived from the mission, docs/semantics.md)");
   // --distance-metric is the spelling of check and solve; both are accepted.
-  cmd.add_option("--distance,--distance-metric", o.distance, "distance metric: auto|euclidean|great-circle|legacy-swapped-mercator");
+  cmd.add_option("--distance,--distance-metric", o.distance, "distance metric: auto|cartesian|great-circle|legacy-swapped-mercator (euclidean = cartesian)");
   cmd.add_option("--leg-policy", o.legPolicy, "free|one-per-timepoint-slot");
 }
 
@@ -89,7 +92,7 @@ ExitCode runVerify(const VerifyArgs& args) {
 
 const CommandRegistration kRegistration{40, [](CLI::App& root, ExitCode& exitCode) {
   auto args = std::make_shared<VerifyArgs>();
-  auto* cmd = root.add_subcommand("verify", "check a plan against its mission (semantics §3, §4); exit 1 on violations");
+  auto* cmd = root.add_subcommand("verify", "check a plan against its mission (docs/semantics.md, sections 3 and 4); exit 1 on violations");
   addMissionSourceOptions(*cmd, args->source);
   cmd->add_option("PLAN", args->planFile, "plan JSON file")->required();
   addSemanticOverrideOptions(*cmd, args->overrides);

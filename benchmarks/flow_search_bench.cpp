@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// bench_flow_search: the transport flow check inside the search (issue 6, docs/model.md
+// bench_flow_search: the transport flow check inside the search (issue 6, docs/design/model.md
 // "Transport flow in the search"). Per mission and model.flow-check mode (off, leaves, lp): BAB
 // with the staged branching, same seed and time limit; time to first plan, time to best, nodes,
 // fails, outcome, best cost, exact flow checks, relaxation checks, flow failures, nogoods learnt

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Route/time formulations compared (docs/model.md, "Formulations compared"): the layered model
+// Route/time formulations compared (docs/design/model.md, "Formulations compared"): the layered model
 // (positions per agent and timepoint layer) against the visits prototype (pairwise ordering of the
 // requirements an agent serves, integer times, no positions; mobile-only missions). Both run BAB
 // with the model's default branching to optimality (or the time limit) on each mission; one CSV row

@@ -3,7 +3,7 @@
 // own capacities impose. In a DAG, a path through waypoints w1..wr visits them in topological
 // order, so the usable arcs are the union over consecutive chain nodes (a, b) of the arcs on
 // some a -> b path; segments are arc-disjoint and meet only at waypoints, which makes the
-// waypoint rows of the formulation redundant (docs/flow.md, "Pruning").
+// waypoint rows of the formulation redundant (docs/design/flow.md, "Pruning").
 #pragma once
 
 #include <cstdint>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Internal to flow/: explaining an infeasible (capacitated, routable) network by a set of
-// capacities that stays infeasible when every other capacity is removed (docs/flow.md,
+// capacities that stays infeasible when every other capacity is removed (docs/design/flow.md,
 // "Explanations"). Two routes:
 //  * LP-infeasible: solve the elastic LP (minimise the total capacity excess). Its optimum is
 //    positive and the capacity rows with a non-zero dual carry the whole dual certificate, so

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Internal to flow/: the arc-based formulation of the multi-commodity flow written into an
-// LpSolver (docs/flow.md, "Formulation"):
+// LpSolver (docs/design/flow.md, "Formulation"):
 //   variables  x[k,e] in [0, bound(k,e)] for arcs e usable by k  (integral when asked)
 //   rows       out_k(v) - in_k(v) = b_k(v)                          per commodity, touched node
 //              sum_k size_k x[k,e] <= cap_e                         per binding total capacity

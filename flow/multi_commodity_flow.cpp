@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // flow::solve: pruning, the choice between the combinatorial fast path and the MIP, the
-// lexicographic secondary objective, and the independent flow checker (docs/flow.md).
+// lexicographic secondary objective, and the independent flow checker (docs/design/flow.md).
 #include "flow/multi_commodity_flow.hpp"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Integral multi-commodity min-cost flow over a flow::Network (docs/flow.md).
+// Integral multi-commodity min-cost flow over a flow::Network (docs/design/flow.md).
 //
 // solve() routes every item of every commodity from its origin through its waypoints to its
 // destination, within total and per-class arc capacities, at minimum primary cost and, among

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The reasoner-free inference of docs/orgmodel.md over told axioms. Why no DL reasoner: every
+// The reasoner-free inference of docs/design/orgmodel.md over told axioms. Why no DL reasoner: every
 // subsumption and requirement TemPl relies on follows from told axioms plus a small recursive
 // flattening of cardinality restrictions (reference moreorg.md §1.7), and the result is then
 // deterministic and fast.
@@ -144,7 +144,7 @@ void Inference::readExpression(const Iri& cls, const RdfTerm& node, const RdfTri
   }
   if (const RdfTerm* inter = g_.object(node.value, owl("intersectionOf")))
     for (const auto* member : g_.list(inter->value)) readExpression(cls, *member, where);
-  // unionOf, complementOf, oneOf: not used by any organisation model; ignored (docs/orgmodel.md).
+  // unionOf, complementOf, oneOf: not used by any organisation model; ignored (docs/design/orgmodel.md).
 }
 
 void Inference::readClassAxioms(const Iri& cls) {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Reasoner-free inference: from the merged RDF triples of an ontology and its imports to the
-// already-inferred OrganizationModel value (docs/orgmodel.md "Inference"). Told axioms only:
+// already-inferred OrganizationModel value (docs/design/orgmodel.md "Inference"). Told axioms only:
 // named subclass closure (incl. named equivalences and named conjuncts of intersections),
 // inherited and flattened cardinality restrictions, punned data values with ancestor fallback,
 // symmetric compatibleWith, transport limits and class-level failure models.

@@ -22,9 +22,9 @@ struct Catalog {
 
   /// Search path from the REDPLAN_ONTOLOGY_PATH environment variable (colon-separated) plus
   /// the bundled missions/orgmodels/owl/ directory (found next to the executable, else in the
-  /// source tree the library was built from; docs/orgmodel.md "Catalog").
+  /// source tree the library was built from; docs/design/orgmodel.md "Catalog").
   static Catalog fromEnvironment();
-  /// Add entries of a catalog file (docs/orgmodel.md: one `IRI = path` per line, TOML).
+  /// Add entries of a catalog file (docs/design/orgmodel.md: one `IRI = path` per line, TOML).
   bool addCatalogFile(const std::filesystem::path& file, Diagnostics& diags);
   /// The canonical file stem of an IRI: '/', ':' and '.' become '_', one trailing '#' dropped.
   static std::string canonicalStem(const std::string& iri);

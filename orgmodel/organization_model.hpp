@@ -2,7 +2,7 @@
 // The organisation model as an immutable, already-inferred value.
 //
 // Both readers produce it: the OWL reader (owl_reader.hpp) runs the reasoner-free inference of
-// docs/orgmodel.md over the RDF triples; the TOML reader (toml_io.hpp) reads it as written.
+// docs/design/orgmodel.md over the RDF triples; the TOML reader (toml_io.hpp) reads it as written.
 // Everything downstream (queries, mission validation, solver, verifier) reads only this value,
 // so "convert OWL to TOML and read back" gives identical answers by construction.
 //

@@ -14,6 +14,9 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "common/suggest.hpp"
+#include "orgmodel/vocabulary.hpp"
+
 namespace redplan::orgmodel {
 
 namespace {
@@ -109,6 +112,22 @@ class Reader {
       return std::nullopt;
     }
     return iri;
+  }
+
+  // Properties in the om-schema namespace must be ones om-schema declares; a user's own
+  // properties live in another namespace (a prefix or full IRI) and are kept as written.
+  bool knownProperty(const Iri& iri, const std::string& written, const toml::node& where) {
+    const std::string_view schema = vocab::kSchema;
+    if (iri.rfind(schema, 0) != 0) return true;
+    const std::string local = iri.substr(schema.size());
+    std::vector<std::string> known;
+    for (auto name : vocab::kSchemaDataProperties) {
+      if (name == local) return true;
+      known.emplace_back(name);
+    }
+    diags_.error(pos(where), "unknown property '" + written + "'" + didYouMean(local, known) +
+                                 " (om-schema declares no such data property; name your own properties with a prefix)");
+    return false;
   }
 
   std::optional<std::string> stringAt(const toml::table& t, const char* key) {
@@ -250,6 +269,7 @@ class Reader {
         if (const toml::table* pt = p->as_table()) {
           for (const auto& [pkey, pvalue] : *pt) {
             auto prop = expand(std::string(pkey.str()), &pvalue);
+            if (prop && !knownProperty(*prop, std::string(pkey.str()), pvalue)) continue;
             auto v = number(pvalue, "property '" + std::string(pkey.str()) + "'");
             if (prop && v) agent.properties[*prop] = *v;
           }

@@ -37,4 +37,20 @@ inline const std::string kSupplyVoltage = schema("supplyVoltage");
 inline const std::string kMass = schema("mass");
 inline const std::string kEnergyCapacity = schema("energyCapacity");
 
+/// Every data property om-schema v0.21 declares (local names). A property name in the om-schema
+/// namespace that is not one of these is a typo (`nominalVelocty`), which the TOML reader rejects
+/// instead of storing a property nothing reads. The planner itself reads nominalVelocity,
+/// transportCapacity, transportDemand, nominalPowerConsumption, powerSourceCapacity,
+/// supplyVoltage and mass, plus any property a mission's min/max-property constraint names.
+inline constexpr std::string_view kSchemaDataProperties[] = {
+    "comparesTo", "degreeOfFreedoms", "energyCapacity", "energyProperty", "equals", "factorValue",
+    "geometricProperty", "greaterOrEqual", "greaterThan", "lessOrEqual", "lessThan", "locomotionProperty",
+    "manipulationProperty", "mass", "maxAcceleration", "maxEnergyCapacity", "maxHeight", "maxLength",
+    "maxPayloadMass", "maxPickingHeight", "maxVelocity", "maxWidth", "minAcceleration", "minHeight",
+    "minLength", "minPickingHeight", "minVelocity", "minWidth", "nominalAcceleration", "nominalHeight",
+    "nominalLength", "nominalPowerConsumption", "nominalVelocity", "nominalWidth", "physicalProperty",
+    "positionalAccuracy", "powerSourceCapacity", "reliability", "safetyProperty", "supplyVoltage",
+    "suspensionType", "transportCapacity", "transportDemand", "transportProperty",
+};
+
 }  // namespace redplan::orgmodel::vocab

@@ -101,7 +101,7 @@ void postMissionBranching(cp::MissionModel& model, const SearchOptions& opts, st
     // Every agent's position at layer k before any at layer k+1, mobile and immobile together:
     // the carrying, pool-sharing and timing propagators then see whole layer gaps, and a payload
     // is placed while the carriers of that gap are known. Measured against agent-by-agent routes
-    // (docs/search.md, "Route order"): never worse on the corpus, and the only order that finds a
+    // (docs/design/search.md, "Route order"): never worse on the corpus, and the only order that finds a
     // plan for test-mission-5 and transterra-mission-0.7 at all.
     IntVarArgs layerMajor;
     for (int k = 0; k < layers; ++k)

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The branching of the mission model, posted by search/ on the root space (the model posts only
-// constraints). Order as documented in cp/model/mission_model.hpp and docs/search.md:
+// constraints). Order as documented in cp/model/mission_model.hpp and docs/design/search.md:
 // satisfaction (allow-partial), compositions and assignments requirement by requirement in layer
 // order, then the routes of all agents layer by layer (stay where it was, else the smallest
 // location; Branching::StagedAgentRoutes instead routes mobile agents one by one with the route

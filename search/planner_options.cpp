@@ -258,7 +258,7 @@ std::vector<OptionSpec> buildTable() {
                         REDPLAN_REF(model.semantics.distance),
                         {"auto", "cartesian", "great-circle", "legacy-swapped-mercator"},
                         [](std::string_view s) { return cp::parseDistanceMetric(std::string(s)); }));
-  t.push_back(choiceOpt({"model.formulation", "", "route formulation: layered or visits (docs/model.md)", ""},
+  t.push_back(choiceOpt({"model.formulation", "", "route formulation: layered or visits (docs/design/model.md)", ""},
                         REDPLAN_REF(model.formulation), {"layered", "visits"},
                         [](std::string_view s) -> std::optional<cp::RouteFormulation> {
                           if (s == "layered") return cp::RouteFormulation::Layered;
@@ -287,7 +287,7 @@ std::vector<OptionSpec> buildTable() {
   t.push_back(intOpt({"model.cost-resolution", "", "integer cost units per unit of the real cost", ""},
                      REDPLAN_REF(model.costResolution), 10, 1e8));
   t.push_back(intOpt({"model.max-size", "", "do not post models estimated above this many variables and reified "
-                      "arrivals (0 = no limit; docs/model.md \"Model size\")", ""},
+                      "arrivals (0 = no limit; docs/design/model.md \"Model size\")", ""},
                      REDPLAN_REF(model.maxModelSize), 0, kNoMax));
   // output
   t.push_back(textOpt({"output.plan-file", "out", "plan JSON, written atomically at the end and after each improvement", ""},

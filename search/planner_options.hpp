@@ -24,7 +24,7 @@
 
 namespace redplan::search {
 
-/// How the search space is explored (docs/search.md).
+/// How the search space is explored (docs/design/search.md).
 enum class Strategy {
   Dfs,           ///< depth-first search, stops at the first plan (never proves optimality)
   Bab,           ///< branch and bound on the cost
@@ -42,7 +42,7 @@ enum class Branching {
 
 /// Engine, restarts and limits.
 struct SearchOptions {
-  Strategy strategy = Strategy::Lns;  ///< engine (default measured best: docs/search.md "Default strategy")
+  Strategy strategy = Strategy::Lns;  ///< engine (default measured best: docs/design/search.md "Default strategy")
   double timeLimitSeconds = 60.0;     ///< wall-clock limit [s]; 0 = none
   std::int64_t nodeLimit = 0;         ///< node limit; 0 = none
   std::int64_t failLimit = 0;         ///< fail limit; 0 = none

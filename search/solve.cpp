@@ -8,6 +8,7 @@
 
 #include "cp/model/mission_model.hpp"
 #include "cp/model/model_size.hpp"
+#include "cp/plan/tidy.hpp"
 #include "search/branching.hpp"
 
 namespace redplan::search {
@@ -90,6 +91,15 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
   result.stats.eMaxKwh = instance.eMaxKwh;
   result.stats.eMaxRule = instance.eMaxRule;
   const SourcePos where{mission->sourceFile(), 0, 0};
+  if (!options.model.semantics.allowPartial) {
+    // A requirement nothing can meet makes the search pointless; say why at once (search/explain.hpp).
+    result.reasons = cp::reasonsBeforeSearch(*mission);
+    if (!result.reasons.empty()) {
+      result.stats.modelSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+      result.status = SolveStatus::Infeasible;
+      return result;
+    }
+  }
   if (instance.requirements.empty()) {
     // Nothing to decide: a plan would be empty and its SAT undefined (0 of 0), so say so.
     result.diagnostics.error(where, "the mission has no requirements: there is nothing to plan");
@@ -146,7 +156,8 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
   if (run.best) {
     const bool optimal = run.outcome == EngineOutcome::Complete;
     result.status = optimal ? SolveStatus::Optimal : SolveStatus::Feasible;
-    cp::Plan plan = cp::extractPlan(*run.best);
+    // Moves after an agent's last task do not change the cost; drop them (verified, cp/plan/tidy.hpp).
+    cp::Plan plan = cp::tidyPlan(*mission, cp::extractPlan(*run.best), options.model.semantics).plan;
     // The engine bounds the model's integer cost; the plan's cost is the exact score, equal to it
     // up to 1/costResolution. Report bound and gap against the exact score so that gap 0 means
     // optimal and bound <= cost always holds.

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "common/diagnostic.hpp"
+#include "cp/mission/infeasibility.hpp"
 #include "cp/mission/mission.hpp"
 #include "cp/plan/plan.hpp"
 #include "search/engine.hpp"
@@ -31,7 +32,7 @@ std::string_view toString(SolveStatus s);  ///< "optimal" | "feasible" | "infeas
 /// The plan-file status of a solve status (ModelError has none: Unknown).
 cp::PlanStatus toPlanStatus(SolveStatus s);
 
-/// Counters of the exact transport-flow check (docs/model.md, "Transport flow in the search"),
+/// Counters of the exact transport-flow check (docs/design/model.md, "Transport flow in the search"),
 /// summed over every clone and thread of the run.
 struct FlowStats {
   std::int64_t checks = 0;       ///< exact flow solves of the propagator
@@ -62,6 +63,8 @@ struct SolveResult {
   std::optional<double> gap;      ///< (cost - bound) / max(|cost|, 1e-9), when both are known
   Stats stats;                    ///< counters
   Diagnostics diagnostics;        ///< model-building problems (errors only with ModelError)
+  /// Infeasible before search: the reasons (cp::reasonsBeforeSearch), each alone a proof.
+  std::vector<cp::InfeasibilityReason> reasons;
 };
 
 /// Progress at an improving plan.

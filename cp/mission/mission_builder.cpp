@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 
+#include "common/suggest.hpp"
 #include "cp/mission/distances.hpp"
 #include "cp/mission/mission_builder.hpp"
 #include "cp/mission/mission_names.hpp"
@@ -36,6 +37,7 @@ MissionResult MissionBuilder::build() {
   placeAgents();
   computeDistances();
   warnUnused();
+  warnTimepoints();
   if (diags_.hasErrors()) return {nullptr, std::move(diags_)};
   return {std::shared_ptr<const Mission>(m_.release()), std::move(diags_)};
 }
@@ -43,6 +45,12 @@ MissionResult MissionBuilder::build() {
 std::string MissionBuilder::hint(const std::string& name) const {
   const auto guess = suggestModelName(om(), name);
   return guess ? fmt::format(" (did you mean '{}'?)", *guess) : std::string();
+}
+
+std::string MissionBuilder::locationHint(const std::string& name) const {
+  std::vector<std::string> names;
+  for (const auto& l : m_->spec_.locations) names.push_back(l.name);
+  return didYouMean(name, names);
 }
 
 void MissionBuilder::normaliseLegacyNames() {
@@ -172,10 +180,11 @@ void MissionBuilder::placeAgents() {
     for (const Requirement* rp : starts) {
       const Requirement& req = *rp;
       const auto want = req.minCount[e.id.index()];
-      if (next + want > e.count && !warned && next < e.count) {
+      if (next + want > e.count && !warned) {
         warned = true;
-        diags_.warning(req.pos, fmt::format("start requirements name more {} agents than the pool has ({})", e.name,
-                                            e.count));
+        diags_.warning(req.pos, fmt::format("start requirements name more {} agents than the pool has ({}): this "
+                                            "requirement gets {} of the {} it names", e.name, e.count,
+                                            e.count - std::min(next, e.count), want));
       }
       for (std::uint32_t k = 0; k < want && next < e.count; ++k) startOf[next++] = req.location;
     }
@@ -217,6 +226,7 @@ void MissionBuilder::computeDistances() {
   m_->distances_ = distanceMatrix(locs, metric);
   for (const auto& e : m_->pool_) {
     const double v = orgmodel::atomicProperty(om(), e.type, orgmodel::vocab::kNominalVelocity, 0.0);
+    if (e.mobile && !(v > 0)) checkVelocity(e, v);
     m_->velocities_.push_back(v);
     Eigen::MatrixXd t = m_->distances_;
     if (v > 0) t /= v;
@@ -224,6 +234,53 @@ void MissionBuilder::computeDistances() {
     t.diagonal().setZero();
     m_->travelTimes_.push_back(std::move(t));
   }
+}
+
+// A mobile type that cannot move would make every leg infinitely long; the model would then clamp
+// it to its time horizon and report a "plan" with a leg of years. Say where the value came from.
+void MissionBuilder::checkVelocity(const PoolEntry& e, double v) {
+  const PropertyOverride* set = nullptr;
+  for (const auto& o : m_->overrides_)
+    if (o.subject == e.type && o.property == orgmodel::vocab::kNominalVelocity) set = &o;
+  if (set) {
+    diags_.error(set->pos, fmt::format("mobile agent type {} gets nominalVelocity = {} from this override; a mobile "
+                                       "type needs a velocity above 0 m/s", e.name, v));
+    return;
+  }
+  const bool given = orgmodel::atomicProperty(om(), e.type, orgmodel::vocab::kNominalVelocity, -1.0) != -1.0;
+  diags_.error(e.pos, fmt::format("mobile agent type {} has {} in the organisation model {}; a mobile type needs a "
+                                  "velocity above 0 m/s (set nominalVelocity in the model or override it in the mission)",
+                                  e.name, given ? fmt::format("nominalVelocity = {}", v) : std::string("no nominalVelocity"),
+                                  om().source.empty() ? om().iri : om().source));
+}
+
+void MissionBuilder::warnTimepoints() {
+  if (diags_.hasErrors()) return;  // requirements that failed to build would look like missing uses
+  std::vector<char> byRequirement(m_->timepoints_.size(), 0);
+  std::vector<std::string> requirementNames;
+  for (const auto& r : m_->requirements_) byRequirement[r.from.index()] = byRequirement[r.to.index()] = 1;
+  for (const auto& t : m_->timepoints_)
+    if (byRequirement[t.id.index()]) requirementNames.push_back(t.name);
+  for (const auto& t : m_->timepoints_)
+    if (!byRequirement[t.id.index()])
+      diags_.warning(t.pos, fmt::format("timepoint '{}' is used only in temporal constraints, by no requirement{}",
+                                        t.name, didYouMean(t.name, requirementNames)));
+  // Start requirements name where agents start and are not scored in SAF; a requirement whose start
+  // no constraint orders after the mission start becomes one silently unless we say so. The
+  // mission start is the start timepoint of the first start requirement in the file.
+  const Requirement* first = nullptr;
+  for (const auto& r : m_->requirements_)
+    if (r.start && (!first || r.pos.line < first->pos.line)) first = &r;
+  if (!first) return;
+  for (const auto& r : m_->requirements_)
+    if (r.start && r.from != first->from)
+      diags_.warning(r.pos, fmt::format("requirement {} starts at timepoint '{}', which no temporal constraint orders "
+                                        "after the mission start '{}': it is read as a start requirement (it says "
+                                        "where agents start and is not scored in SAF); add '{} < {}' if it is a task",
+                                        r.fileIds.front(), m_->timepoints_[r.from.index()].name,
+                                        m_->timepoints_[first->from.index()].name,
+                                        m_->timepoints_[first->from.index()].name,
+                                        m_->timepoints_[r.from.index()].name));
 }
 
 void MissionBuilder::warnUnused() {

@@ -43,6 +43,7 @@ class MissionBuilder {
   bool isFunctionality(const std::string& iri) const { return om().functionalities.count(iri) > 0; }
   std::string shortName(const std::string& iri) const { return om().shortName(iri); }
   std::string hint(const std::string& name) const;
+  std::string locationHint(const std::string& name) const;  ///< " (did you mean 'x'?)" over declared locations
   // Old functionality names (TransportService, LogisticHub) -> current ones, when the model
   // only knows the current name.
   void normaliseLegacyNames();
@@ -65,6 +66,8 @@ class MissionBuilder {
   void placeAgents();
   void computeDistances();
   void warnUnused();
+  void warnTimepoints();
+  void checkVelocity(const PoolEntry& e, double v);
 
   std::unique_ptr<Mission> m_;
   std::shared_ptr<const orgmodel::OrganizationModel> base_;

@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 
+#include "common/suggest.hpp"
 #include "cp/mission/distances.hpp"
 #include "cp/mission/mission_builder.hpp"
 #include "cp/mission/mission_names.hpp"
@@ -106,7 +107,8 @@ void MissionBuilder::buildRequirements() {
     if (r.location.empty())
       diags_.error(r.pos, fmt::format("requirement {} names no location", r.id));
     else if (!loc.valid())
-      diags_.error(r.locationPos, fmt::format("requirement {} refers to unknown location '{}'", r.id, r.location));
+      diags_.error(r.locationPos, fmt::format("requirement {} refers to unknown location '{}'{}", r.id, r.location,
+                                              locationHint(r.location)));
     if (r.from.empty() || r.to.empty()) {
       diags_.error(r.pos, fmt::format("requirement {} has no {} timepoint", r.id, r.from.empty() ? "start (<from>)"
                                                                                                 : "end (<to>)"));
@@ -250,7 +252,8 @@ void MissionBuilder::buildModelConstraints() {
       }
       const LocationId loc = m_->findLocation(ref);
       if (!loc.valid()) {
-        diags_.error(c.pos, fmt::format("model constraint {} refers to unknown requirement or location '{}'", kind, ref));
+        diags_.error(c.pos, fmt::format("model constraint {} refers to unknown requirement or location '{}'{}", kind, ref,
+                                        locationHint(ref)));
         ok = false;
         continue;
       }

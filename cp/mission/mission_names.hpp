@@ -14,7 +14,8 @@ namespace redplan::cp {
 /// LogisticHub -> LogisticHubProvider, same namespace); nullopt if `iri` is not a legacy name.
 [[nodiscard]] std::optional<std::string> currentNameOfLegacy(const std::string& iri);
 /// A known class IRI whose short name equals the local part of `name` (after '#', ':' or '/'),
-/// or differs by one edit; nullopt if there is none or several.
+/// or is close to it (common/suggest.hpp: case-insensitive, a small edit distance); nullopt if
+/// there is none or several.
 [[nodiscard]] std::optional<std::string> suggestModelName(const orgmodel::OrganizationModel& model,
                                                           const std::string& name);
 /// Local part of an IRI or CURIE (after the last '#', ':' or '/').

@@ -4,7 +4,7 @@
 // The model only guarantees the aggregate transport rule of semantics §3.4 per group leg (all
 // agents going l -> l' in one layer gap: carried demand <= the carriers' summed capacity). To
 // write per-carrier legs into the plan, every carried (immobile) agent is routed over the
-// per-carrier port network of docs/flow.md "Transfers" and solved with flow::solve:
+// per-carrier port network of docs/design/flow.md "Transfers" and solved with flow::solve:
 //   * each carrier c of each group leg g gets its own ride arc (capacity = c's transport
 //     capacity); a per-class limit of c that can bind gets a gate arc in front of it;
 //   * an item's consecutive moves are joined by connection arcs Rout(g_j, c) -> Rin(g_j+1, c'),

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// buildModelInstance: the solver view of a Mission (docs/model.md, "Instance"). All
+// buildModelInstance: the solver view of a Mission (docs/design/model.md, "Instance"). All
 // organisation-model queries the search needs are made here, once: support rows per component
 // class, property rows, reliability factors with their failure models, carrying limits and docking,
 // the timepoint layer order, and E_max by the rule shared with the verifier (cp/plan/scoring.hpp).
@@ -290,7 +290,7 @@ ModelInstanceResult buildModelInstance(std::shared_ptr<const Mission> mission, c
     }
   }
   in.eMaxKwh = eMaxKwh(m, options.semantics);
-  in.eMaxRule = options.semantics.eMaxKwh ? "given by the user" : "derived by the rule of cp/plan/scoring.hpp";
+  in.eMaxRule = options.semantics.eMaxKwh ? "given by the user" : "derived from the mission: the power of every available agent over a reference horizon in which each gap between timepoints holds one crossing of the mission area by the slowest mobile agent (docs/semantics.md, E_max)";
   result.instance = finalizeInstance(std::move(in));
   return result;
 }

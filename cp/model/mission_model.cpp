@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Posting the mission model (docs/model.md): times, compositions, assignments, layered routes,
+// Posting the mission model (docs/design/model.md): times, compositions, assignments, layered routes,
 // transport capacity, leg timing, model constraints, symmetry breaking and the cost.
 #include "cp/model/mission_model.hpp"
 
@@ -274,7 +274,7 @@ void MissionModel::postRoutesLayered() {
 }
 
 void MissionModel::postRoutesVisits() {
-  // Prototype for the formulation comparison (docs/model.md): no position variables; for every
+  // Prototype for the formulation comparison (docs/design/model.md): no position variables; for every
   // agent and every pair of requirements at different locations that it serves, one must end
   // (plus travel) before the other starts. Mobile agents only; routes are read off the order.
   const auto& in = *instance_;

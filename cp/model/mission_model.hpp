@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// MissionModel: the Gecode Space of a mission (docs/model.md). Thin: variable arrays plus one
+// MissionModel: the Gecode Space of a mission (docs/design/model.md). Thin: variable arrays plus one
 // shared handle to the immutable ModelInstance. The constructor posts the whole static model at the
 // root (times, compositions, assignments, routes, transport capacity, cost); search/ adds the
 // branchers and engines. A solution leaves the Space only through extractPlan().
 //
-// Intended branching order (what search/ should post, docs/model.md "Branching"):
+// Intended branching order (what search/ should post, docs/design/model.md "Branching"):
 //   1. satisfied()  (allow-partial only; value 1 first)
 //   2. composition() per requirement in layer order (smallest first = fewest agents)
 //   3. assignment() per requirement row (value 1 first; agents of a type are lex-ordered, so the
@@ -82,7 +82,7 @@ class MissionModel : public Gecode::IntMinimizeSpace {
   void branchDefault();
 
   /// The transport flow check's shared pieces (data, nogood store, counters); data is null when
-  /// the check is off or there is nothing to carry (docs/model.md "Transport flow in the search").
+  /// the check is off or there is nothing to carry (docs/design/model.md "Transport flow in the search").
   [[nodiscard]] const propagators::FlowFeasibility::Shared& transportFlow() const { return transportFlow_; }
   /// The check's variables in its data's order: mobile positions (mobile agents in index order,
   /// agent-major), immobile positions (same), assignment booleans of immobile agents

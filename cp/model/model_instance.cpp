@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // ModelInstance lookups and completion of hand-made instances: admissible minimal compositions,
-// the horizon bound and E_max when not given (docs/model.md, "Instance").
+// the horizon bound and E_max when not given (docs/design/model.md, "Instance").
 #include "cp/model/model_instance.hpp"
 
 #include <algorithm>
@@ -106,7 +106,7 @@ std::shared_ptr<const ModelInstance> finalizeInstance(ModelInstance in) {
   if (in.options.horizonMaxSeconds > 0) in.horizonMax = in.options.horizonMaxSeconds;
   if (in.horizonMax <= 0) {
     // Every gap needs at most the slowest crossing plus the largest reconfiguration plus one
-    // min-activity; minimum durations add on top (docs/model.md, "Horizon").
+    // min-activity; minimum durations add on top (docs/design/model.md, "Horizon").
     double crossing = 0.0;
     for (std::size_t t = 0; t < in.types.size(); ++t) {
       if (!in.types[t].mobile) continue;

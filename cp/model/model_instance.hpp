@@ -134,7 +134,7 @@ struct ModelInstanceResult {
 };
 
 /// Build the solver view of a mission (distances, compositions, rows, reliability terms, layer order,
-/// horizon bound and E_max rule of docs/model.md).
+/// horizon bound and E_max rule of docs/design/model.md).
 [[nodiscard]] ModelInstanceResult buildModelInstance(std::shared_ptr<const Mission> mission,
                                                      const ModelOptions& options);
 

@@ -5,7 +5,7 @@
 // one reified "arrives at l" per agent of its type and layer gap. The converted CVRP missions of
 // the corpus (4 800 agents over 480 layers) would need millions of each and take minutes and
 // gigabytes just to post; the solve driver refuses such models up front with this estimate
-// instead (docs/model.md, "Model size").
+// instead (docs/design/model.md, "Model size").
 #pragma once
 
 #include <cstdint>

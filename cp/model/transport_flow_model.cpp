@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // MissionModel::postTransportFlow: the transport flow check of the layered model (issue 6,
-// docs/model.md "Transport flow in the search"). Maps carriers and payloads of the instance onto
+// docs/design/model.md "Transport flow in the search"). Maps carriers and payloads of the instance onto
 // the plain tables of propagators/flow_feasibility.hpp and posts the check (and the nogood check
 // when nogoods are on). One store and one set of counters per root space: every clone of the
 // search shares them through the copied handles.

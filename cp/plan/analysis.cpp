@@ -5,11 +5,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
+#include "cp/plan/mission_time.hpp"
 #include "cp/plan/plan_index.hpp"
 #include "cp/plan/scoring.hpp"
 #include "orgmodel/reconfiguration.hpp"
@@ -66,6 +68,59 @@ std::vector<Reconfiguration> reconfigurations(const Plan& plan, const SemanticOp
   return out;
 }
 
+/// What a requirement asks for, in its own words: "LocationImageProvider; Payload >= 1".
+std::string asksFor(const Mission& m, const Requirement& r) {
+  std::vector<std::string> parts;
+  for (const auto& f : r.functionalities) parts.push_back(m.model()->shortName(f));
+  for (const auto& e : m.pool()) {
+    const auto lo = r.minCount[e.id.index()], hi = r.maxCount[e.id.index()];
+    if (lo == 0 && hi >= e.count) continue;
+    if (hi >= e.count) parts.push_back(fmt::format("{} >= {}", e.name, lo));
+    else if (lo == hi) parts.push_back(fmt::format("{} = {}", e.name, lo));
+    else parts.push_back(fmt::format("{} {}..{}", e.name, lo, hi));
+  }
+  for (const auto& b : r.propertyBounds)
+    parts.push_back(fmt::format("{}.{} {} {}", m.model()->shortName(b.functionality), m.model()->shortName(b.property),
+                                b.isMin ? ">=" : "<=", b.value));
+  return parts.empty() ? std::string("nothing") : joined(parts);
+}
+
+/// The plan's time of a timepoint name, if it has one.
+std::optional<double> timeOf(const Plan& plan, const std::string& name) {
+  for (const auto& tt : plan.times)
+    if (tt.name == name) return tt.time;
+  return std::nullopt;
+}
+
+/// Facts about a requirement a reader of the plan needs next to its agents.
+struct RequirementFacts {
+  std::optional<double> duration;  ///< te - ts in the plan
+  bool setsSaf = false;            ///< the satisfied non-start requirement whose reliability is SAF
+  bool atMinimum = false;          ///< lasts the least the planner allows and no duration asks for more
+};
+
+std::vector<RequirementFacts> requirementFacts(const Mission& m, const Plan& plan, const ScoreBreakdown& s,
+                                               const SemanticOptions& o) {
+  std::vector<RequirementFacts> out(s.requirements.size());
+  std::size_t safIndex = s.requirements.size();
+  for (std::size_t i = 0; i < s.requirements.size(); ++i) {
+    const auto& rs = s.requirements[i];
+    const auto& r = m.requirement(rs.requirement);
+    const auto a = timeOf(plan, m.timepoint(r.from).name), b = timeOf(plan, m.timepoint(r.to).name);
+    if (a && b) out[i].duration = *b - *a;
+    if (rs.satisfied && !r.start && (safIndex == s.requirements.size() ||
+                                     rs.reliability < s.requirements[safIndex].reliability))
+      safIndex = i;
+    bool bounded = false;
+    for (const auto& d : m.durations()) bounded |= d.from == r.from && d.to == r.to && d.min.has_value();
+    const double least = std::max(o.minActivitySeconds, 1.0);
+    out[i].atMinimum = !r.start && !bounded && out[i].duration && *out[i].duration <= least + 1e-6;
+  }
+  if (safIndex < out.size() && std::fabs(s.requirements[safIndex].reliability - s.saf) < 1e-9)
+    out[safIndex].setsSaf = true;
+  return out;
+}
+
 }  // namespace
 
 std::optional<AnalysisFormat> parseAnalysisFormat(std::string_view s) {
@@ -83,6 +138,10 @@ std::string analysePlan(const Mission& m, const Plan& plan, const SemanticOption
   const PlanIndex index(m, plan);
   const auto reconf = reconfigurations(plan, o);
   const double eTerm = s.eMaxKwh > 0 ? o.alpha * s.energyKwh / s.eMaxKwh : 0.0;
+  const auto facts = requirementFacts(m, plan, s, o);
+  auto sortedTimes = plan.times;
+  std::stable_sort(sortedTimes.begin(), sortedTimes.end(),
+                   [](const TimepointTime& a, const TimepointTime& b) { return a.time < b.time; });
   if (format == AnalysisFormat::Json) {
     Json j;
     j["mission"] = m.sourceFile();
@@ -96,14 +155,22 @@ std::string analysePlan(const Mission& m, const Plan& plan, const SemanticOption
     j["cost"] = s.cost;
     j["cost_terms"] = Json{{"energy", eTerm}, {"efficacy", o.beta * s.sat}, {"safety", o.epsilon * s.saf}};
     j["horizon_s"] = s.horizonSeconds;
+    Json times = Json::array();
+    for (const auto& tt : sortedTimes) times.push_back(Json{{"timepoint", tt.name}, {"time", tt.time}});
+    j["timepoints"] = times;
     Json reqs = Json::array();
-    for (const auto& rs : s.requirements) {
+    for (std::size_t i = 0; i < s.requirements.size(); ++i) {
+      const auto& rs = s.requirements[i];
       const auto& r = m.requirement(rs.requirement);
       const auto* ra = index.assignment(r.id);
       reqs.push_back(Json{{"requirement", describeRequirement(m, r)},
+                          {"asks_for", asksFor(m, r)},
+                          {"start", r.start},
+                          {"duration_s", facts[i].duration ? Json(*facts[i].duration) : Json(nullptr)},
                           {"satisfied", rs.satisfied},
                           {"agents", ra ? ra->agents : std::vector<std::string>{}},
-                          {"reliability", rs.satisfied ? Json(rs.reliability) : Json(nullptr)}});
+                          {"reliability", rs.satisfied ? Json(rs.reliability) : Json(nullptr)},
+                          {"sets_saf", facts[i].setsSaf}});
     }
     j["requirements"] = reqs;
     Json agents = Json::array();
@@ -159,19 +226,50 @@ std::string analysePlan(const Mission& m, const Plan& plan, const SemanticOption
     os << fmt::format("  SAT  {:.6g} x beta {:g} = {:.6g}\n  SAF  {:.6g} x epsilon {:g} = {:.6g}\n  cost {:.6g}\n", s.sat,
                       o.beta, o.beta * s.sat, s.saf, o.epsilon, o.epsilon * s.saf, s.cost);
   }
-  os << fmt::format("{}horizon {} s\n", md ? "\n" : "  ", t(s.horizonSeconds));
+  os << fmt::format("{}horizon {}\n", md ? "\n" : "  ", secondsAndMissionTime(s.horizonSeconds));
+  // The words behind the numbers, so that the report can be read without the definition at hand.
+  std::string safBy = "no requirement counts";
+  for (std::size_t i = 0; i < facts.size(); ++i)
+    if (facts[i].setsSaf) safBy = "set by requirement " + std::to_string(m.requirement(s.requirements[i].requirement).fileIds.front());
+  os << (md ? "\n" : "  ") << fmt::format(
+      "SAT is the share of the {} requirements the plan meets; SAF the lowest probability that the agents of a "
+      "requirement keep working until its end ({}; start requirements do not count); E the energy of every agent "
+      "taking part over the mission's length; E_max the reference energy it is divided by ({}); the cost "
+      "alpha E/E_max + beta SAT + epsilon SAF is minimised (docs/semantics.md, section 4).\n",
+      s.requirements.size(), safBy, s.eMaxDerived ? "derived from the mission alone" : "given by the user");
+  heading("Timepoints (by time)");
+  if (md) os << "| timepoint | time |\n|---|---|\n";
+  for (const auto& tt : sortedTimes)
+    os << (md ? fmt::format("| {} | {} |\n", tt.name, secondsAndMissionTime(tt.time))
+              : fmt::format("  {:<8} {}\n", tt.name, secondsAndMissionTime(tt.time)));
   heading("Requirements");
-  if (md) os << "| requirement | agents | reliability | satisfied |\n|---|---|---|---|\n";
-  for (const auto& rs : s.requirements) {
+  if (md) os << "| requirement | asks for | duration | agents | reliability | satisfied |\n|---|---|---|---|---|---|\n";
+  std::vector<int> atMinimum;
+  for (std::size_t i = 0; i < s.requirements.size(); ++i) {
+    const auto& rs = s.requirements[i];
     const auto& r = m.requirement(rs.requirement);
     const auto* ra = index.assignment(r.id);
     const std::string agents = ra ? joined(ra->agents) : "-";
     const std::string rel = rs.satisfied ? fmt::format("{:.6g}", rs.reliability) : "-";
+    const std::string dur = facts[i].duration ? secondsAndMissionTime(*facts[i].duration) : "-";
+    const std::string mark = std::string(r.start ? " (start requirement)" : "") + (facts[i].setsSaf ? " (sets SAF)" : "");
+    if (facts[i].atMinimum) atMinimum.push_back(r.fileIds.front());
     if (md) {
-      os << fmt::format("| {} | {} | {} | {} |\n", describeRequirement(m, r), agents, rel, rs.satisfied ? "yes" : "no");
+      os << fmt::format("| {}{} | {} | {} | {} | {} | {} |\n", describeRequirement(m, r), mark, asksFor(m, r), dur, agents,
+                        rel, rs.satisfied ? "yes" : "no");
     } else {
-      os << fmt::format("  {}: {}; R = {}{}\n", describeRequirement(m, r), agents, rel, rs.satisfied ? "" : " (unsatisfied)");
+      os << fmt::format("  {}{}\n    asks for {}; lasts {}\n    agents {}; R = {}{}\n", describeRequirement(m, r), mark,
+                        asksFor(m, r), dur, agents, rel, rs.satisfied ? "" : " (unsatisfied)");
     }
+  }
+  if (!atMinimum.empty()) {
+    std::vector<std::string> ids;
+    for (int id : atMinimum) ids.push_back(std::to_string(id));
+    os << (md ? "\n" : "  ") << fmt::format(
+        "note: requirement{} {} last{} {} s, the least allowed: nothing asks for longer, and a shorter requirement is "
+        "never worse for energy or safety. Ask for more with a duration constraint in the mission, or for every "
+        "requirement with --min-activity SECONDS.\n",
+        ids.size() == 1 ? "" : "s", joined(ids), ids.size() == 1 ? "s" : "", t(std::max(o.minActivitySeconds, 1.0)));
   }
   heading("Agents (route timeline, energy)");
   for (const auto& route : plan.agents) {

@@ -221,7 +221,13 @@ void checkLegs(const VerifyContext& ctx) {
                                                        model.shortName(cls), allowed));
       }
     }
-    if (!slowestName.empty() && leg.arrival - leg.departure < minTravel - kTimeTolerance * std::max(1.0, minTravel)) {
+    if (!slowestName.empty() && !std::isfinite(minTravel)) {
+      // A carrier that cannot move (velocity 0) makes every leg infinitely long; written as a
+      // comparison with infinity the check below would read inf - inf and pass.
+      ctx.add(ViolationKind::TravelTime, fmt::format("{}: {} cannot move (velocity {:g} m/s), no arrival time is "
+                                                     "reachable", what, slowestName, slowest));
+    } else if (!slowestName.empty() &&
+               leg.arrival - leg.departure < minTravel - kTimeTolerance * std::max(1.0, minTravel)) {
       ctx.add(ViolationKind::TravelTime, fmt::format("{}: takes {}, at least {} needed at {:g} m/s ({})", what,
                                                      seconds(leg.arrival - leg.departure), seconds(minTravel), slowest,
                                                      slowestName));

@@ -154,6 +154,9 @@ mission('model_constraint_without_value','a valued model constraint without valu
 mission('override_unknown_subject','an override of a property of an unknown agent type',
   "override subject 'http://www.rock-robotics.org/2014/01/om-schema#Rover' is not an agent type",
   overrides=[f'@@    <override><subject>{S}Rover</subject><property>{S}transportCapacity</property><value>3</value></override>'])
+mission('zero_velocity_override','an override gives a mobile agent type the nominal velocity 0',
+  "mobile agent type SherpaTT gets nominalVelocity = 0 from this override",
+  overrides=[f'@@    <override><subject>{S}SherpaTT</subject><property>{S}nominalVelocity</property><value>0</value></override>'])
 mission('xml_syntax_error','a closing tag that does not match its opening tag',
   "XML syntax error: Start-end tags mismatch",
   locs=[loc('depot',0,0),'@@    <location><id>site</idd><x>500</x><y>0</y><z>0</z></location>'])

@@ -6,7 +6,7 @@
 // scored by `redplan analyse --upstream-compatible` (the readings upstream used, same derived E_max),
 // so the costs are comparable. Asserted: redplan's plan verifies and its cost is <= every upstream
 // plan's cost, including the paper mission's (test2), whose one upstream plan the verifier rejects
-// and which LNS beats on energy (docs/upstream-comparison.md); where redplan proves the mission infeasible, every upstream plan must be rejected
+// and which LNS beats on energy (docs/design/upstream-comparison.md); where redplan proves the mission infeasible, every upstream plan must be rejected
 // by the verifier (a valid plan would contradict the proof). The full table with 20 s solves is
 // benchmarks/upstream_comparison.sh.
 #include <doctest/doctest.h>

@@ -190,7 +190,7 @@ TEST_CASE("multi-commodity flow: class capacities limit items regardless of size
 TEST_CASE("multi-commodity flow: secondary costs pick the fewest transfers among optima") {
   // Legs x -> y -> z, each flown by carriers a and b. The stop y is split into arrival ports
   // (per carrier) and departure ports (per carrier); staying with the carrier costs nothing, a
-  // change of carrier crosses an arc with secondary cost 1 (docs/flow.md, "Transfers").
+  // change of carrier crosses an arc with secondary cost 1 (docs/design/flow.md, "Transfers").
   for (std::int64_t aSecondLeg : {1, 0}) {
     NetworkBuilder b;
     const NodeId x = b.addNode("x"), z = b.addNode("z");

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Issue 5: on generated tiny missions (fixed seeds) the optimum search::solve proves equals the
 // optimum of an exhaustive enumeration that shares no code with the Gecode model
-// (exhaustive_enumerator.hpp), under the restriction the solver documents (docs/model.md).
+// (exhaustive_enumerator.hpp), under the restriction the solver documents (docs/design/model.md).
 // Issue 6: the same optimum with every transport flow check (model.flow-check off, leaves, lp).
 #include <doctest/doctest.h>
 

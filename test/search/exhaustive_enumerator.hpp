@@ -2,7 +2,7 @@
 // Exhaustive optimum of a tiny mission, independent of the Gecode model (no cp/model,
 // propagators or search code): the reference the enumeration test compares search::solve with.
 //
-// It works under the restriction the solver documents (docs/model.md, "Restriction of the layered
+// It works under the restriction the solver documents (docs/design/model.md, "Restriction of the layered
 // formulation"): the timepoints follow one given linear order (layers), each agent is at one
 // location per layer and makes at most one move between consecutive layers, and all agents making
 // the same move in the same gap travel as one leg (mobile ones as carriers, immobile ones carried).

@@ -1,0 +1,82 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The verified tidy-up of a plan (see tidy.hpp).
+#include "cp/plan/tidy.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cp/plan/verifier.hpp"
+
+namespace redplan::cp {
+namespace {
+
+constexpr double kEps = 1e-6;
+
+/// Does the stay serve a requirement the agent is assigned to (it is there during the whole interval)?
+bool serves(const Plan& plan, const std::string& agent, const Stay& stay) {
+  for (const auto& r : plan.requirements) {
+    if (r.location != stay.location) continue;
+    if (std::find(r.agents.begin(), r.agents.end(), agent) == r.agents.end()) continue;
+    double from = -1, to = -1;
+    for (const auto& t : plan.times) {
+      if (t.name == r.from) from = t.time;
+      if (t.name == r.to) to = t.time;
+    }
+    if (from + kEps >= stay.arrival && (!stay.departure || to <= *stay.departure + kEps)) return true;
+  }
+  return false;
+}
+
+/// The leg that brought `agent` to its last stay.
+Leg* arrivingLeg(Plan& plan, const std::string& agent, const Stay& before, const Stay& last) {
+  for (auto& l : plan.legs) {
+    if (l.from != before.location || l.to != last.location) continue;
+    if (!before.departure || std::fabs(l.departure - *before.departure) > kEps) continue;
+    if (std::fabs(l.arrival - last.arrival) > kEps) continue;
+    const bool on = std::find(l.carriers.begin(), l.carriers.end(), agent) != l.carriers.end() ||
+                    std::find(l.carried.begin(), l.carried.end(), agent) != l.carried.end();
+    if (on) return &l;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+TidyResult tidyPlan(const Mission& mission, const Plan& plan, const SemanticOptions& options) {
+  TidyResult out{plan, 0, 0};
+  Plan& p = out.plan;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (auto& route : p.agents) {
+      if (route.stays.size() < 2) continue;
+      const Stay last = route.stays.back();
+      const Stay& before = route.stays[route.stays.size() - 2];
+      if (serves(p, route.agent, last)) continue;
+      Leg* leg = arrivingLeg(p, route.agent, before, last);
+      if (leg == nullptr) continue;
+      const bool carrier = std::find(leg->carriers.begin(), leg->carriers.end(), route.agent) != leg->carriers.end();
+      if (carrier && !leg->carried.empty()) continue;  // someone rides with it: the move may be theirs
+      std::erase(leg->carriers, route.agent);
+      std::erase(leg->carried, route.agent);
+      route.stays.pop_back();
+      route.stays.back().departure.reset();
+      ++out.removedStays;
+      changed = true;
+    }
+    const auto before = p.legs.size();
+    std::erase_if(p.legs, [](const Leg& l) { return l.carriers.empty() && l.carried.empty(); });
+    out.removedLegs += static_cast<int>(before - p.legs.size());
+  }
+  if (out.removedStays == 0) return out;
+  // Keep the tidied plan only if the verifier agrees and it costs no more than the original.
+  const auto original = verifyPlan(mission, plan, options);
+  const auto tidied = verifyPlan(mission, p, options);
+  if (!tidied.valid() || (original.valid() && tidied.score.cost > original.score.cost + 1e-9)) return {plan, 0, 0};
+  p.cost.cost = tidied.score.cost;
+  p.cost.sat = tidied.score.sat;
+  p.cost.saf = tidied.score.saf;
+  p.cost.energyKwh = tidied.score.energyKwh;
+  return out;
+}
+
+}  // namespace redplan::cp
