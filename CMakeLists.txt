@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # redplan — planner for reconfigurable multi-robot missions.
 # One static library per folder; the link graph is the dependency graph (docs/architecture.md):
-#   common -> orgmodel -> cp/mission -> cp/temporal -> cp/plan -> flow -> propagators -> cp/model -> search -> app
+#   common -> orgmodel -> cp/mission -> cp/temporal -> cp/plan -> flow -> propagators -> cp/model -> search -> api -> app
 cmake_minimum_required(VERSION 3.25)
 project(redplan VERSION 0.1.0 LANGUAGES CXX)
 add_compile_definitions(REDPLAN_VERSION="${PROJECT_VERSION}")
@@ -41,7 +41,13 @@ redplan_library(redplan_model       cp/model     DEPS redplan_propagators redpla
 redplan_library(redplan_search      search       DEPS redplan_model gecode::gecode
   PRIVATE_DEPS fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus pugixml::pugixml)
 
+redplan_library(redplan_api         api          DEPS redplan_search gecode::gecode
+  PRIVATE_DEPS fmt::fmt)
+set(REDPLAN_UMBRELLA_LIBS redplan_api)
+
 add_subdirectory(app)
+add_subdirectory(fzn)
+include(cmake/install.cmake)
 add_subdirectory(benchmarks)
 
 if(REDPLAN_TESTS)

@@ -17,6 +17,7 @@ packages=(
   libfmt-dev               # formatting
   doctest-dev              # unit tests
   clang libclang-rt-14-dev # libFuzzer targets run inside `make test`
+  minizinc flatzinc        # MiniZinc route: fzn-redplan tests, Gecode's FlatZinc library and solver config
 )
 
 missing=()

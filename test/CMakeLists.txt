@@ -39,3 +39,12 @@ redplan_test_folder(app          redplan_search)
 # Layering: orgmodel/ and flow/ never include Gecode; no folder includes one to its right.
 add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-layering.sh
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# MiniZinc route (test/fzn/run_fzn_tests.sh): native globals = decompositions; bad FlatZinc refused.
+if(TARGET fzn-redplan)
+  foreach(mode globals bad)
+    add_test(NAME fzn_${mode} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fzn/run_fzn_tests.sh ${mode}
+      ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+    set_tests_properties(fzn_${mode} PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()

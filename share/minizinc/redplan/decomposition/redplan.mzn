@@ -1,0 +1,120 @@
+% SPDX-License-Identifier: BSD-3-Clause
+% Plain-MiniZinc definitions of redplan's globals (declarations and layouts: ../redplan.mzn),
+% for solvers other than fzn-redplan: minizinc -I <prefix>/share/minizinc/redplan/decomposition.
+% Composition support and transport capacity are exact integer decompositions. Reliability and
+% energy need real arithmetic (exp, powers, a product): they use float variables, so a solver
+% must support floats (Gecode does), and the floor is taken with a 1e-7 margin like the
+% propagators; at a boundary value the two can differ by one unit of resolution.
+
+predicate redplan_composition_support(array[int] of var int: n, array[int] of int: coef,
+                                      array[int] of int: bound, array[int] of int: at_least) =
+  let { int: m = length(n);
+        array[int] of var int: x = array1d(n);
+        array[int] of int: c = array1d(coef);
+        array[int] of int: b = array1d(bound);
+        array[int] of int: ge = array1d(at_least);
+        constraint assert(length(c) = m * length(b) /\ length(ge) = length(b),
+                          "redplan_composition_support: coef must be rows x |n|, at_least one per row"); }
+  in forall (r in index_set(b)) (
+       let { var int: s = sum (j in 1..m where c[(r - 1) * m + j] != 0) (c[(r - 1) * m + j] * x[j]) }
+       in if ge[r] != 0 then s >= b[r] else s <= b[r] endif);
+
+predicate redplan_transport_capacity(array[int] of var int: from, array[int] of var int: to,
+                                     int: locations, array[int] of int: demand,
+                                     array[int] of int: capacity) =
+  let { int: A = length(from);
+        array[int] of var int: f = array1d(from);
+        array[int] of var int: t = array1d(to);
+        array[int] of int: dm = array1d(demand);
+        array[int] of int: cp = array1d(capacity);
+        int: D = if A = 0 then 0 else length(dm) div A endif;
+        constraint assert(length(to) = A /\ length(cp) = length(dm) /\ (A = 0 \/ length(dm) mod A = 0),
+                          "redplan_transport_capacity: to must match from, demand and capacity dimensions x |from|"); }
+  in forall (d in 1..D, l in 0..locations - 1, l2 in 0..locations - 1 where l != l2) (
+       sum (a in 1..A where dm[(d - 1) * A + a] != 0) (dm[(d - 1) * A + a] * bool2int(f[a] = l /\ t[a] = l2))
+       <= sum (a in 1..A where cp[(d - 1) * A + a] != 0) (cp[(d - 1) * A + a] * bool2int(f[a] = l /\ t[a] = l2)));
+
+% A float in [0, 1] (probabilities): bounding every intermediate keeps float solvers finite.
+function var 0.0..1.0: redplan_unit(var float: x) = let { var 0.0..1.0: y; constraint y = x; } in y;
+
+% Survival of one instance over [ts, te] (kind 0 constant, 1 exponential, 2 Weibull).
+% Bounded to [0, 1]: float solvers need finite domains for exp and products.
+function var float: redplan_survival(int: kind, float: p, float: lambda, float: eta, float: beta,
+                                     var int: ts, var int: te) =
+  let { var 0.0..1.0: s;
+        constraint if kind = 0 then s = 1.0 - p
+                   elseif kind = 1 then s = redplan_unit(exp(-lambda * int2float(te - ts)))
+                   else s = redplan_unit(exp(redplan_weibull_hazard(ts, eta, beta) - redplan_weibull_hazard(te, eta, beta)))
+                   endif; }
+  in s;
+
+% (t / eta)^beta for t >= 0, as a float (0 at t = 0, where ln is undefined). Every intermediate
+% is computed at the root on a bounded variable (tp = max(t, 1)), then selected by t = 0.
+function var float: redplan_weibull_hazard(var int: t, float: eta, float: beta) =
+  let { int: lo = max(1, lb(t)); int: hi = max(1, ub(t));
+        var lo..hi: tp = max(t, 1);
+        var ln(int2float(lo) / eta)..ln(int2float(hi) / eta): lt = ln(int2float(tp) / eta);
+        float: hmax = pow(int2float(hi) / eta, beta);
+        var 0.0..hmax: hz;
+        constraint hz = exp(beta * lt);
+        var 0.0..hmax: h;
+        constraint (t = 0 -> h = 0.0) /\ (t > 0 -> h = hz); }
+  in h;
+
+% x^k for a probability x and an integer k >= 0, by products (Gecode has no float_pow).
+function var 0.0..1.0: redplan_ipow(var 0.0..1.0: x, int: k) =
+  if k = 0 then 1.0 elseif k = 1 then x else redplan_unit(x * redplan_ipow(x, k - 1)) endif;
+
+% x^e for a probability x and a real e > 0: exp(e ln x), with x floored at 1e-12 so ln stays
+% finite (the error is below 1e-12^e).
+function var 0.0..1.0: redplan_fpow(var 0.0..1.0: x, float: e) =
+  let { var 1e-12..1.0: xp = max(x, 1e-12);
+        var ln(1e-12)..0.0: lx = ln(xp); }
+  in redplan_unit(exp(e * lx));
+
+% Product of probabilities, each partial product bounded to [0, 1].
+function var 0.0..1.0: redplan_product(array[int] of var 0.0..1.0: x) =
+  let { array[int] of var 0.0..1.0: y = array1d(x); int: k = length(y); }
+  in if k = 1 then y[1] else redplan_unit(y[k] * redplan_product(y[1..k-1])) endif;
+
+predicate redplan_reliability(array[int] of var int: n, var int: ts, var int: te, var int: r,
+                              array[int] of int: per_type, array[int] of int: required,
+                              array[int] of int: kind, array[int] of float: p,
+                              array[int] of float: lambda, array[int] of float: eta,
+                              array[int] of float: beta, int: resolution) =
+  let { int: T = length(n);
+        array[int] of var int: x = array1d(n);
+        array[int] of int: pt = array1d(per_type);
+        array[int] of int: q = array1d(required);
+        int: F = length(q);
+        constraint assert(length(pt) = F * T, "redplan_reliability: per_type must be factors x |n|");
+        array[1..F] of var 0.0..1.0: factor = [
+          let { var int: avail = sum (m in 1..T where pt[(i - 1) * T + m] != 0) (pt[(i - 1) * T + m] * x[m]);
+                var float: s = redplan_survival(array1d(kind)[i], array1d(p)[i], array1d(lambda)[i],
+                                                array1d(eta)[i], array1d(beta)[i], ts, te);
+                var 0.0..1.0: fail1 = 1.0 - redplan_ipow(s, q[i]); }
+          in if ub(avail) < q[i] then 0.0
+             else let { int: lo = max(q[i], lb(avail));
+                        % rsub at every possible count, computed outside the implications (root
+                        % context) so that each power is a bounded float.
+                        array[int] of var 0.0..1.0: at = [1.0 - if k mod q[i] = 0 then redplan_ipow(fail1, k div q[i])
+                                                                 else redplan_fpow(fail1, int2float(k) / int2float(q[i])) endif
+                                                          | k in lo..ub(avail)];
+                        var 0.0..1.0: v;
+                        constraint (avail < q[i] -> v = 0.0);
+                        constraint forall (k in lo..ub(avail)) (avail = k -> v = at[k - lo + 1]); }
+                  in v
+             endif
+        | i in 1..F];
+        var 0.0..1.0: R = if F = 0 then 1.0 else redplan_product(factor) endif; }
+  in int2float(r) <= int2float(resolution) * R + 1e-7 /\
+     int2float(r) + 1.0 > int2float(resolution) * R + 1e-7;
+
+predicate redplan_energy_bound(array[int] of var bool: used, var int: h, var int: e,
+                               array[int] of float: power, float: scale) =
+  let { array[int] of var bool: u = array1d(used);
+        array[int] of float: w = array1d(power);
+        constraint assert(length(w) = length(u), "redplan_energy_bound: power must have one entry per agent");
+        var float: watts = sum (a in index_set(u) where w[a] != 0.0) (w[a] * bool2float(u[a]));
+        var float: v = scale * watts * int2float(h) + 1e-7; }
+  in int2float(e) <= v /\ int2float(e) + 1.0 > v;
