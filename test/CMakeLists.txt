@@ -48,3 +48,9 @@ if(TARGET fzn-redplan)
     set_tests_properties(fzn_${mode} PROPERTIES TIMEOUT 300)
   endforeach()
 endif()
+
+# The installed package (test/embed/run_install_test.sh): install, build examples/embed with
+# find_package(redplan), run it; the plan verifies and respects the example's side constraint.
+add_test(NAME embed_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/embed/run_install_test.sh
+  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} "${CMAKE_CXX_COMPILER_LAUNCHER}")
+set_tests_properties(embed_install PROPERTIES TIMEOUT 600)
