@@ -43,6 +43,7 @@ redplan_library(redplan_search      search       DEPS redplan_model gecode::geco
 
 redplan_library(redplan_api         api          DEPS redplan_search gecode::gecode
   PRIVATE_DEPS fmt::fmt)
+target_include_directories(redplan_api PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 set(REDPLAN_UMBRELLA_LIBS redplan_api)
 
 add_subdirectory(app)

@@ -10,7 +10,10 @@ set(REDPLAN_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/redplan)
 function(redplan_library target folder)
   cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
   file(GLOB_RECURSE _sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${folder}/*.cpp)
-  set(_includes $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  # Installed: include/redplan for "cp/model/..." and include for "redplan/...". In the build tree
+  # only the source root (include/ is added to redplan_api alone, so the other libraries keep
+  # their compile lines and ccache entries).
+  set(_includes $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                 $<INSTALL_INTERFACE:${REDPLAN_INSTALL_INCLUDEDIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   if(_sources)
     add_library(${target} STATIC ${_sources})
