@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # redplan — planner for reconfigurable multi-robot missions.
 # One static library per folder; the link graph is the dependency graph (docs/architecture.md):
-#   common -> orgmodel -> cp/mission -> cp/temporal -> cp/plan -> flow -> propagators -> cp/model -> search -> app
+#   common -> orgmodel -> cp/mission -> cp/temporal -> cp/plan -> cp/generator -> flow -> propagators -> cp/model -> search -> app
 cmake_minimum_required(VERSION 3.25)
 project(redplan VERSION 0.1.0 LANGUAGES CXX)
 add_compile_definitions(REDPLAN_VERSION="${PROJECT_VERSION}")
@@ -32,6 +32,8 @@ redplan_library(redplan_temporal    cp/temporal  DEPS redplan_mission
   PRIVATE_DEPS fmt::fmt)
 redplan_library(redplan_plan        cp/plan      DEPS redplan_temporal
   PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt pugixml::pugixml)
+redplan_library(redplan_generator   cp/generator DEPS redplan_plan
+  PRIVATE_DEPS fmt::fmt)
 redplan_library(redplan_flow        flow         DEPS redplan_common
   PRIVATE_DEPS glpk::glpk fmt::fmt)
 redplan_library(redplan_propagators propagators  DEPS redplan_flow redplan_temporal gecode::gecode
