@@ -8,8 +8,28 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <sstream>
+#include <string>
 
 #include "fzn/globals.hpp"
+
+namespace {
+
+/// "FILE:LINE:COL: " of the call a redplan poster refused ("FILE: " if it cannot be found).
+std::string where(const char* file) {
+  std::string text;
+  if (std::strcmp(file, "-") != 0) {
+    std::ifstream in(file);
+    std::ostringstream all;
+    all << in.rdbuf();
+    text = all.str();
+  }
+  const auto [line, column] = redplan::fzn::locateCall(text, redplan::fzn::lastRefusedCall());
+  if (line == 0) return std::string(file) + ": ";
+  return std::string(file) + ":" + std::to_string(line) + ":" + std::to_string(column) + ": ";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   Gecode::Support::Timer total;
@@ -41,7 +61,7 @@ int main(int argc, char** argv) {
     }
     delete space;
   } catch (const Gecode::FlatZinc::Error& e) {
-    std::cerr << file << ": error: " << e.toString() << "\n";
+    std::cerr << where(file) << "error: " << e.toString() << "\n";
     return 1;
   } catch (const Gecode::Exception& e) {
     std::cerr << file << ": error: " << e.what() << "\n";

@@ -7,6 +7,7 @@
 #include <gecode/flatzinc.hh>
 #include <gecode/flatzinc/registry.hh>
 
+#include <cctype>
 #include <functional>
 #include <string>
 
@@ -197,19 +198,27 @@ constexpr Global kGlobals[] = {
     {"redplan_energy_bound", postEnergyBound},
 };
 
+RefusedCall refused;         // the last refused call (single-threaded parser)
+int posted[std::size(kGlobals)] = {};  // calls posted so far, per global
+
 /// Every poster goes through here: anything a post function or the AST throws becomes a
 /// FlatZinc error naming the constraint (the parser prints it with the line; no crash).
 template <std::size_t I>
 void guarded(FlatZincSpace& s, const ConExpr& ce, Node*) {
+  const int occurrence = ++posted[I];
   try {
     kGlobals[I].post(s, ce);
   } catch (const Gecode::FlatZinc::Error&) {
+    refused = {ce.id, occurrence};
     throw;
   } catch (const Gecode::FlatZinc::AST::TypeError& e) {
+    refused = {ce.id, occurrence};
     fail(ce, "argument of the wrong type (" + e.what() + ")");
   } catch (const Gecode::Exception& e) {
+    refused = {ce.id, occurrence};
     fail(ce, e.what());
   } catch (const std::exception& e) {
+    refused = {ce.id, occurrence};
     fail(ce, e.what());
   }
 }
@@ -228,6 +237,30 @@ const std::vector<std::string>& globalNames() {
     return out;
   }();
   return names;
+}
+
+const RefusedCall& lastRefusedCall() { return refused; }
+
+std::pair<int, int> locateCall(const std::string& text, const RefusedCall& call) {
+  if (call.name.empty()) return {0, 0};
+  const std::string needle = call.name + "(";
+  std::size_t at = 0;
+  for (int seen = 0;; ++at) {
+    at = text.find(needle, at);
+    if (at == std::string::npos) return {0, 0};
+    const bool wordStart = at == 0 || !(std::isalnum(static_cast<unsigned char>(text[at - 1])) || text[at - 1] == '_');
+    if (wordStart && ++seen == call.occurrence) break;
+  }
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i < at; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {line, column};
 }
 
 void registerFlatZincGlobals() {

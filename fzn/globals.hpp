@@ -9,6 +9,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace redplan::fzn {
@@ -18,5 +19,17 @@ namespace redplan::fzn {
 
 /// Add redplan's posters to Gecode's FlatZinc registry (idempotent).
 void registerFlatZincGlobals();
+
+/// The call a poster refused last: its name and which call of that name it was (1 = the first
+/// posted). Gecode's parser posts constraints in file order without reporting their position,
+/// so a driver finds the line from these (locateCall). Empty name: no call was refused.
+struct RefusedCall {
+  std::string name;
+  int occurrence = 0;
+};
+[[nodiscard]] const RefusedCall& lastRefusedCall();
+
+/// 1-based line and column of the occurrence-th "name(" call in FlatZinc text; {0, 0} if absent.
+[[nodiscard]] std::pair<int, int> locateCall(const std::string& text, const RefusedCall& call);
 
 }  // namespace redplan::fzn

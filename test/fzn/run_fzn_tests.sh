@@ -5,7 +5,8 @@
 #            stock Gecode through share/minizinc/redplan/decomposition, and the FlatZinc compiled
 #            for redplan calls the redplan_ global (no silent decomposition);
 #   bad      every hand-written file under bad/ is refused with exit 1 and one error naming the
-#            constraint, never a crash (signal) or a solution.
+#            constraint, never a crash (signal) or a solution; where the file says
+#            "% expect-error-at: L:C", the error is reported as FILE:L:C: error: redplan_...
 # Usage: run_fzn_tests.sh globals|bad SOURCE_DIR BUILD_DIR
 set -u
 mode=$1 src=$2 build=$3
@@ -48,6 +49,9 @@ elif [ "$mode" = bad ]; then
       echo "FAIL $name: the error does not name the constraint"; cat "$tmp/err"; status=1
     elif grep -q -e '----------' "$tmp/out"; then
       echo "FAIL $name: printed a solution"; status=1
+    elif at=$(sed -n 's/^% expect-error-at: //p' "$fzn") && [ -n "$at" ] \
+         && ! grep -qF "$fzn:$at: error: redplan_" "$tmp/err"; then
+      echo "FAIL $name: expected the error at $fzn:$at"; cat "$tmp/err"; status=1
     else
       echo "ok   $name: $(head -1 "$tmp/err")"
     fi
