@@ -8,14 +8,16 @@
 
 namespace redplan::app {
 
-void addMissionSourceOptions(CLI::App& cmd, std::string& mission, std::string& om, std::vector<std::string>& omPath) {
+void addMissionSourceOptions(CLI::App& cmd, std::string& mission, std::string& om, std::vector<std::string>& omPath,
+                             std::vector<std::string>& catalogFiles) {
   cmd.add_option("MISSION", mission, "mission XML file (TemPl format)")->required();
   cmd.add_option("--om", om, "organisation model file or IRI (overrides the mission's <organization_model>)");
   cmd.add_option("--om-path", omPath, "directory searched first for ontology files (repeatable)");
+  cmd.add_option("--catalog", catalogFiles, "catalog file with `\"IRI\" = \"path\"` entries (repeatable), as for `om`");
 }
 
 void addMissionOptions(CLI::App& cmd, MissionCliOptions& o) {
-  addMissionSourceOptions(cmd, o.mission, o.om, o.omPath);
+  addMissionSourceOptions(cmd, o.mission, o.om, o.omPath, o.catalogFiles);
   cmd.add_option("--distance-metric", o.metric,
                  "distance for lat/long locations: auto, great-circle, legacy-swapped-mercator (cartesian: auto)")
       ->capture_default_str();
@@ -28,6 +30,8 @@ std::optional<cp::LoadOptions> toLoadOptions(const MissionCliOptions& o, Diagnos
   load.om = o.om;
   load.catalog = orgmodel::Catalog::fromEnvironment();
   load.catalog.searchPath.insert(load.catalog.searchPath.begin(), o.omPath.begin(), o.omPath.end());
+  for (const auto& file : o.catalogFiles) load.catalog.addCatalogFile(file, diags);
+  if (diags.hasErrors()) return std::nullopt;
   const auto metric = cp::parseDistanceMetric(o.metric);
   if (!metric) {
     diags.error({"--distance-metric", 0, 0},

@@ -22,6 +22,7 @@ struct MissionCliOptions {
   std::string mission;              ///< MISSION positional argument
   std::string om;                   ///< --om
   std::vector<std::string> omPath;  ///< --om-path (repeatable)
+  std::vector<std::string> catalogFiles;  ///< --catalog (repeatable)
   std::string metric = "auto";      ///< --distance-metric
   double minActivity = 0;           ///< --min-activity seconds (0: none; upstream used 1800)
 };
@@ -29,7 +30,8 @@ struct MissionCliOptions {
 /// Add MISSION, --om and --om-path to a subcommand, bound to the given fields. Every command that
 /// reads a mission (check, solve, verify, analyse, import-templ) registers them through this one
 /// function, so names and help texts cannot drift apart.
-void addMissionSourceOptions(CLI::App& cmd, std::string& mission, std::string& om, std::vector<std::string>& omPath);
+void addMissionSourceOptions(CLI::App& cmd, std::string& mission, std::string& om, std::vector<std::string>& omPath,
+                             std::vector<std::string>& catalogFiles);
 
 /// Add MISSION, --om, --om-path, --distance-metric and --min-activity to a subcommand.
 void addMissionOptions(CLI::App& cmd, MissionCliOptions& options);

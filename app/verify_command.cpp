@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -16,7 +17,7 @@
 namespace redplan::app {
 
 void addMissionSourceOptions(CLI::App& cmd, cp::MissionSource& source) {
-  addMissionSourceOptions(cmd, source.missionFile, source.om, source.omPath);
+  addMissionSourceOptions(cmd, source.missionFile, source.om, source.omPath, source.catalogFiles);
 }
 
 std::optional<LoadedPlan> loadPlanAndMission(const std::string& command, const cp::MissionSource& source,
@@ -34,7 +35,12 @@ std::optional<LoadedPlan> loadPlanAndMission(const std::string& command, const c
     std::cerr << "redplan " << command << ": error: " << error << "\n";
     return std::nullopt;
   }
-  auto mission = cp::loadMissionFor(source, *options);
+  // Without --om, the model the plan was made with (recorded in the plan file) if its file exists.
+  cp::MissionSource from = source;
+  std::error_code ec;
+  if (from.om.empty() && !plan->modelFile.empty() && std::filesystem::is_regular_file(plan->modelFile, ec))
+    from.om = plan->modelFile;
+  auto mission = cp::loadMissionFor(from, *options);
   for (const auto& d : mission.diagnostics.items()) {
     const bool shown = showWarnings ? d.severity != Severity::Note : d.severity == Severity::Error;
     if (shown) std::cerr << d.format() << "\n";

@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Import closure for OWL files. Imports are resolved by IRI only (never by looking next to the
-// importing file, never the network), so which file answers an IRI is decided by the Catalog.
+// Import closure for OWL files. An import is looked for beside the importing file first (a file
+// with the IRI's canonical name, or the one RDF/XML file there that declares that ontology), so
+// that a user who copies and edits a set of ontology files gets the edited ones; then through the
+// Catalog. The network is never used.
 #include "orgmodel/owl_reader.hpp"
 
 #include <fmt/format.h>
 
 #include <deque>
+#include <fstream>
+#include <optional>
 #include <set>
 
 #include "orgmodel/inference.hpp"
@@ -40,6 +44,36 @@ std::string describeSearch(const std::string& iri, const Catalog& catalog,
       "(the network is never used)",
       searched.size(), entries.empty() ? std::string("no catalog entry; ") : fmt::format("catalog entries [{}]; ", fmt::join(entries, ", ")),
       Catalog::canonicalStem(iri), dirs);
+}
+
+/// The file beside `importer` that answers `iri`: the canonical name, or the only RDF/XML file of
+/// the directory that declares the ontology (several: none, the catalog decides).
+std::optional<std::filesystem::path> findBeside(const std::filesystem::path& importer, const std::string& iri) {
+  std::error_code ec;
+  const auto dir = importer.parent_path().empty() ? std::filesystem::path(".") : importer.parent_path();
+  Catalog local;
+  local.searchPath.push_back(dir);
+  std::vector<std::string> ignored;
+  if (auto found = local.find(iri, &ignored)) return found;
+  const std::string key = withoutHash(iri);
+  std::optional<std::filesystem::path> match;
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const auto ext = e.path().extension().string();
+    if (ext != ".owl" && ext != ".rdf") continue;
+    if (++files > 200) break;  // a directory of ontologies, not a file system
+    std::ifstream in(e.path());
+    std::string head(64 * 1024, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    const auto at = head.find("Ontology rdf:about=\"" + key);
+    if (at == std::string::npos) continue;
+    const auto end = at + std::string("Ontology rdf:about=\"").size() + key.size();
+    if (end < head.size() && head[end] != '"' && head[end] != '#') continue;
+    if (match) return std::nullopt;
+    match = e.path();
+  }
+  return match;
 }
 
 }  // namespace
@@ -107,7 +141,9 @@ bool readOwlDocuments(const std::filesystem::path& file, const Catalog& catalog,
       const auto key = withoutHash(imp.iri);
       if (isBuiltinVocabulary(imp.iri) || declared.count(key) || !requested.insert(key).second) continue;
       std::vector<std::string> searched;
-      if (auto found = catalog.find(imp.iri, &searched)) {
+      if (auto beside = findBeside(path, imp.iri)) {
+        queue.emplace_back(*beside, imp.iri);
+      } else if (auto found = catalog.find(imp.iri, &searched)) {
         queue.emplace_back(*found, imp.iri);
       } else {
         diags.error(imp.where, fmt::format("cannot resolve owl:imports <{}>: {}", imp.iri,

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "cp/model/mission_model.hpp"
 #include "cp/model/model_size.hpp"
@@ -158,6 +159,9 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
     result.status = optimal ? SolveStatus::Optimal : SolveStatus::Feasible;
     // Moves after an agent's last task do not change the cost; drop them (verified, cp/plan/tidy.hpp).
     cp::Plan plan = cp::tidyPlan(*mission, cp::extractPlan(*run.best), options.model.semantics).plan;
+    plan.modelIri = mission->model()->iri;  // so that verify and analyse find the same model
+    if (std::error_code ec; !mission->model()->source.empty())
+      plan.modelFile = std::filesystem::absolute(mission->model()->source, ec).string();
     // The engine bounds the model's integer cost; the plan's cost is the exact score, equal to it
     // up to 1/costResolution. Report bound and gap against the exact score so that gap 0 means
     // optimal and bound <= cost always holds.

@@ -5,6 +5,7 @@
 // dozens of times and the model value is immutable.
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <map>
 #include <mutex>
 
@@ -40,6 +41,12 @@ MissionResult loadFromSpec(SpecResult read, const LoadOptions& options) {
     if (name.empty()) {
       name = spec.organizationModel;
       where = spec.organizationModelPos;
+      // A relative file path in the mission means "next to the mission", wherever redplan runs.
+      if (std::filesystem::path p(name); !name.empty() && name.find("://") == std::string::npos && p.is_relative()) {
+        const auto beside = std::filesystem::path(spec.file).parent_path() / p;
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(beside, ec)) name = beside.string();
+      }
     }
     if (name.empty()) {
       name = std::string(kDefaultOrganizationModel);

@@ -97,6 +97,8 @@ struct Plan {
   int formatVersion = kPlanFormatVersion;     ///< plan file format version
   std::string generator;                      ///< e.g. "redplan 0.1.0", "import-templ", "hand-written"
   std::string missionFile;                    ///< mission path as given to the producer
+  std::string modelIri;                       ///< organisation model the plan was made with (IRI), if known
+  std::string modelFile;                      ///< ... and the file it was read from, if known
   SemanticOptions options;                    ///< semantics the plan was produced under
   PlanStatus status = PlanStatus::Feasible;   ///< run outcome
   PlanCost cost;                              ///< objectives as reported by the producer

@@ -198,6 +198,8 @@ std::string planToJson(const Plan& plan) {
   j["format_version"] = plan.formatVersion;
   j["generator"] = plan.generator;
   j["mission"] = plan.missionFile;
+  if (!plan.modelIri.empty() || !plan.modelFile.empty())
+    j["organization_model"] = Json{{"iri", plan.modelIri}, {"file", plan.modelFile}};
   j["options"] = optionsToJson(plan.options);
   j["status"] = std::string(toString(plan.status));
   if (plan.costReported) j["cost"] = Json{{"cost", plan.cost.cost},           {"sat", plan.cost.sat},
@@ -276,6 +278,10 @@ std::optional<Plan> planFromJson(const std::string& text, const std::string& sou
   }
   plan.generator = r.string(j, "", "generator", false);
   plan.missionFile = r.string(j, "", "mission", false);
+  if (const Json* om = r.member(j, "", "organization_model", false); om && om->is_object()) {
+    plan.modelIri = r.string(*om, "/organization_model", "iri", false);
+    plan.modelFile = r.string(*om, "/organization_model", "file", false);
+  }
   if (const Json* o = r.member(j, "", "options", false)) plan.options = optionsFromJson(r, *o, "/options");
   {
     const std::string s = r.string(j, "", "status", true, "feasible");

@@ -3,6 +3,8 @@
 #include "cp/plan/plan_loading.hpp"
 
 #include <algorithm>
+#include <set>
+#include <string>
 
 #include "cp/mission/mission_reader.hpp"
 
@@ -14,6 +16,13 @@ MissionResult loadMissionFor(const MissionSource& source, const SemanticOptions&
   lo.catalog = orgmodel::Catalog::fromEnvironment();
   std::vector<std::filesystem::path> dirs(source.omPath.begin(), source.omPath.end());
   lo.catalog.searchPath.insert(lo.catalog.searchPath.begin(), dirs.begin(), dirs.end());
+  Diagnostics catalogDiags;
+  for (const auto& file : source.catalogFiles) lo.catalog.addCatalogFile(file, catalogDiags);
+  if (catalogDiags.hasErrors()) {
+    MissionResult failed;
+    failed.diagnostics = catalogDiags;
+    return failed;
+  }
   // Load with the mission's own metric first: the lat/long metrics do not apply to cartesian
   // missions (plans made under upstream-compatible options name the legacy metric whatever the
   // mission), so the requested metric is applied only where it means something.
@@ -25,8 +34,11 @@ MissionResult loadMissionFor(const MissionSource& source, const SemanticOptions&
   const bool wantsLatLong = options.distance != DistanceMetric::Euclidean;
   if (latLong != wantsLatLong) return result;
   auto changed = result.mission->withMetric(options.distance);
+  // The copy re-validates and so repeats the reader's warnings: keep each message once.
+  std::set<std::string> seen;
+  for (const auto& d : changed.diagnostics.items()) seen.insert(d.format());
   for (const auto& d : result.diagnostics.items()) {
-    if (d.severity != Severity::Error) changed.diagnostics.add(d);
+    if (d.severity != Severity::Error && seen.insert(d.format()).second) changed.diagnostics.add(d);
   }
   return changed;
 }

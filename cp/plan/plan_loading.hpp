@@ -18,6 +18,7 @@ struct MissionSource {
   std::string missionFile;          ///< mission XML
   std::string om;                   ///< --om: model file or IRI overriding the mission's
   std::vector<std::string> omPath;  ///< --om-path directories, searched first
+  std::vector<std::string> catalogFiles;  ///< --catalog files (IRI = path entries), before the search path
 };
 
 /// Load and validate the mission with `options.distance` as its metric.

@@ -243,6 +243,86 @@ TEST_SUITE("app") {
     fs::remove(tp);
   }
 
+  TEST_CASE("org model: owl:imports resolve beside the importing file first, then the catalog") {
+    const fs::path dir = tempPath("omcopy");
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path owl = kMissionsDir / "orgmodels" / "owl";
+    fs::copy_file(owl / "http___www_rock-robotics_org_2015_12_projects_TransTerrA.owl", dir / "om-project-transterra.owl");
+    // An edited robot file under a name of the user's choosing: found by the ontology it declares.
+    std::string sherpa = slurp(owl / "http___www_rock-robotics_org_2015_12_robots_SherpaTT.owl");
+    const std::string v = ">0.5</om-schema:nominalVelocity>";
+    REQUIRE(sherpa.find(v) != std::string::npos);
+    sherpa.replace(sherpa.find(v), v.size(), ">0.7</om-schema:nominalVelocity>");
+    std::ofstream(dir / "my-sherpatt.owl") << sherpa;
+    const Run r = runRedplan("om show " + (dir / "om-project-transterra.owl").string());
+    CHECK(r.code == 0);
+    const auto at = r.out.find("SherpaTT  <");
+    REQUIRE(at != std::string::npos);
+    const auto props = r.out.find("properties:", at);
+    CHECK(r.out.substr(props, r.out.find('\n', props) - props).find("nominalVelocity 0.7") != std::string::npos);
+    fs::remove_all(dir);
+  }
+
+  TEST_CASE("org model: a relative <organization_model> path resolves against the mission file") {
+    const fs::path dir = tempPath("relative");
+    fs::remove_all(dir);
+    fs::create_directories(dir / "models");
+    fs::copy_file(kMissionsDir / "orgmodels" / "transterra.toml", dir / "models" / "tt.toml");
+    std::string xml = slurp(kMissionsDir / "tiny" / "one-rover-one-payload.xml");
+    const std::string iri = "http://www.rock-robotics.org/2015/12/projects/TransTerrA";
+    xml.replace(xml.find(iri), iri.size(), "models/tt.toml");
+    std::ofstream(dir / "mission.xml") << xml;
+    // Run from elsewhere: the path must not depend on the working directory.
+    const Run r = runRedplan("check " + (dir / "mission.xml").string());
+    CHECK(r.code == 0);
+    CHECK(r.out.find("tt.toml") != std::string::npos);
+    fs::remove_all(dir);
+  }
+
+  TEST_CASE("org model: --catalog works on every command that loads a model") {
+    const auto catalog = writeTemp("catalog.toml", "\"http://www.rock-robotics.org/2015/12/projects/TransTerrA\" = \"" +
+                                                      (kMissionsDir / "orgmodels" / "transterra.toml").string() + "\"\n");
+    const auto mission = (kMissionsDir / "tiny" / "one-rover-one-payload.xml").string();
+    const auto plan = (kMissionsDir / "tiny" / "one-rover-one-payload.plan.json").string();
+    const std::string c = " --catalog " + catalog.string();
+    const Run check = runRedplan("check " + mission + c);
+    CHECK(check.code == 0);
+    CHECK(check.out.find("transterra.toml") != std::string::npos);
+    CHECK(runRedplan("verify " + mission + " " + plan + c).code == 0);
+    CHECK(runRedplan("analyse " + mission + " " + plan + c).code == 0);
+    CHECK(runRedplan("solve " + mission + c + " --time-limit 20").code == 0);
+    CHECK(runRedplan("om show http://www.rock-robotics.org/2015/12/projects/TransTerrA" + c).code == 0);
+    fs::remove(catalog);
+  }
+
+  TEST_CASE("org model: the plan file records the model, and verify and analyse use it when --om is absent") {
+    // The mission names a model nobody has; --om gives the one to plan with.
+    const std::string xml = "<?xml version=\"1.0\"?>\n<mission>\n  <name>recorded-model</name>\n"
+        "  <organization_model>http://example.org/no-such-model</organization_model>\n  <resources>\n"
+        "    <resource><model>" + kSchema + "SherpaTT</model><maxCardinality>1</maxCardinality></resource>\n"
+        "  </resources>\n  <constants>\n    <location><id>depot</id><x>0</x><y>0</y><z>0</z></location>\n"
+        "    <location><id>site</id><x>100</x><y>0</y><z>0</z></location>\n  </constants>\n  <requirements>\n" +
+        requirementXml(0, "depot", "t0", "t1", "SherpaTT", 1) + requirementXml(1, "site", "t2", "t3", "LocationImageProvider", 1) +
+        "  </requirements>\n  <constraints>\n    <temporal-constraints>\n      <lessThan lval=\"t1\" rval=\"t2\"/>\n"
+        "    </temporal-constraints>\n  </constraints>\n</mission>\n";
+    const auto mission = writeTemp("recorded.xml", xml);
+    const auto plan = tempPath("recorded.plan.json");
+    const auto model = (kMissionsDir / "orgmodels" / "paper-example.toml").string();
+    CHECK(runRedplan("check " + mission.string()).code == 2);  // the mission's own model cannot be found
+    const Run solve = runRedplan("solve " + mission.string() + " --om " + model + " --time-limit 20 --out " + plan.string());
+    REQUIRE(solve.code == 0);
+    const auto j = nlohmann::json::parse(slurp(plan));
+    CHECK(j["organization_model"]["iri"] == "http://redplan.example.org/orgmodels/paper-example");
+    CHECK(fs::equivalent(fs::path(j["organization_model"]["file"].get<std::string>()), model));
+    const Run verify = runRedplan("verify " + mission.string() + " " + plan.string());
+    CHECK(verify.code == 0);
+    CHECK(verify.out.find("valid") != std::string::npos);
+    CHECK(runRedplan("analyse " + mission.string() + " " + plan.string()).code == 0);
+    fs::remove(mission);
+    fs::remove(plan);
+  }
+
   TEST_CASE("documentation: README, the user documentation and every --help text name no file outside the repository") {
     // Paths that leave the repository, and references to texts a user of the repository lacks.
     const std::regex outside(R"((\.\./)+shared|/work/|shared/(spec|corpus|reference|seed)|templ-solver\.md|moreorg\.md|conventions\.md)");

@@ -2,10 +2,11 @@
 // The infeasibility explanation (search/explain.hpp) on the bundled infeasible tiny missions and
 // on generated ones: the explanation is not empty, and it is a certificate in both directions,
 // checked here by solver calls of the test's own: the reported elements (with the start
-// requirements) still have no plan, and dropping any one of them gives a mission that has one.
+// requirements) still have no plan, and without any one of them the others have one.
 #include <doctest/doctest.h>
 
 #include <memory>
+#include <set>
 #include <string>
 
 #include "cp/mission/mission_reader.hpp"
@@ -56,7 +57,9 @@ Outcome solveSpec(const cp::Mission& base, const cp::MissionSpec& spec) {
   return r.status == search::SolveStatus::Infeasible ? Outcome::NoPlan : Outcome::Unknown;
 }
 
-/// Every element of the explanation is necessary, and together with the start requirements they suffice.
+/// The elements of the explanation with the start requirements have no plan, and without any one of
+/// them the others have one (except an element without which other requirements would become
+/// start requirements: dropping it changes what the mission says, so it is not a relaxation).
 void checkCertificate(const cp::Mission& m) {
   const auto why = search::explainInfeasible(m, quick());
   INFO(why.summary);
@@ -82,10 +85,22 @@ void checkCertificate(const cp::Mission& m) {
   addUnnamed(MissionElement::Kind::Relation, spec.relations.size());
   addUnnamed(MissionElement::Kind::Duration, spec.durations.size());
   CHECK(solveSpec(m, cp::withoutElements(spec, rest)) == Outcome::NoPlan);
+  std::set<int> starts;
+  for (const auto& r : m.requirements())
+    if (r.start) starts.insert(r.fileIds.begin(), r.fileIds.end());
   for (const auto& it : why.items) {
     CAPTURE(it.message);
     CHECK(it.pos.line > 0);
-    CHECK(solveSpec(m, cp::withoutElements(spec, {it.element})) == Outcome::Plan);
+    auto drop = rest;
+    drop.push_back(it.element);
+    const auto reduced = cp::withoutElements(spec, drop);
+    auto created = cp::Mission::create(reduced, m.model(), m.options());
+    REQUIRE(created.mission);
+    std::set<int> after;
+    for (const auto& r : created.mission->requirements())
+      if (r.start) after.insert(r.fileIds.begin(), r.fileIds.end());
+    if (after != starts) continue;  // kept because without it other requirements would become start requirements
+    CHECK(solveSpec(m, reduced) == Outcome::Plan);
   }
 }
 

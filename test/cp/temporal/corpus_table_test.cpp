@@ -26,6 +26,8 @@ constexpr const char* kSim = "test/data/solution_simulation/sample_mission/";
 constexpr const char* kBm = "test/data/benchmarks/";
 
 // Rows of the README table (# column in the comment). Pools summed from the table's pool column.
+// The four VRP benchmarks without a velocity override load upstream but are rejected here: their
+// Vehicle type is mobile and has no nominalVelocity (docs/semantics-notes.md, C2).
 const std::vector<std::pair<std::string, Row>> kTable = {
     {"doc/examples/", {"0_intro.xml", 0, 0, 0, 0, 0, "XML syntax error", 13}},                          // 1
     {kSc, {"0_test-negative-cardinalities.xml", 0, 1, 2, 1, 0, "negative pool count", 0}},             // 2
@@ -75,10 +77,10 @@ const std::vector<std::pair<std::string, Row>> kTable = {
     {kSim, {"test2/specs/4_mission.xml", 10, 6, 15, 10, 29, nullptr, 0}},                            // 46
     {kSim, {"test4/specs/mission.xml", 4, 4, 7, 7, 5, nullptr, 0}},                                   // 47
     {kSim, {"test5/specs/mission.xml", 4, 4, 7, 6, 4, nullptr, 0}},                                   // 48
-    {kBm, {"golden/Golden_1.xml", 241, 241, 484, 242, 4810, nullptr, 0}},                             // 49
-    {kBm, {"golden/Golden_te.xml", 241, 241, 482, 241, 4810, nullptr, 0}},                            // 50
-    {kBm, {"test-0.xml", 11, 11, 24, 12, 12, nullptr, 0}},                                            // 51
-    {kBm, {"test-golden1.xml", 41, 41, 84, 42, 810, nullptr, 0}},                                     // 52
+    {kBm, {"golden/Golden_1.xml", 241, 241, 484, 242, 4810, "mobile agent type Vehicle has no nominalVelocity", 0}},                             // 49
+    {kBm, {"golden/Golden_te.xml", 241, 241, 482, 241, 4810, "mobile agent type Vehicle has no nominalVelocity", 0}},                            // 50
+    {kBm, {"test-0.xml", 11, 11, 24, 12, 12, "mobile agent type Vehicle has no nominalVelocity", 0}},                                            // 51
+    {kBm, {"test-golden1.xml", 41, 41, 84, 42, 810, "mobile agent type Vehicle has no nominalVelocity", 0}},                                     // 52
 };
 }  // namespace
 
