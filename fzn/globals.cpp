@@ -13,7 +13,9 @@
 
 #include "propagators/composition_support.hpp"
 #include "propagators/energy_bound.hpp"
+#include "propagators/leg_timing.hpp"
 #include "propagators/reliability_bound.hpp"
+#include "propagators/route_presence.hpp"
 #include "propagators/transport_capacity.hpp"
 
 namespace redplan::fzn {
@@ -185,6 +187,61 @@ void postEnergyBound(FlatZincSpace& s, const ConExpr& ce) {
   propagators::energyBound(s, used, h, e, power, scale);
 }
 
+// redplan_route_presence(array[int] of var bool: x, array[int] of var int: pos,
+//                        array[int] of int: location, array[int] of int: first, array[int] of int: last)
+// (layers 0-based: pos[first[r]+1 .. last[r]+1] in MiniZinc's 1-based arrays)
+void postRoutePresence(FlatZincSpace& s, const ConExpr& ce) {
+  checkExactly(ce, 5);
+  if (!arg(ce, 0)->isArray()) fail(ce, "argument x must be an array of var bool");
+  const Gecode::BoolVarArgs x = s.arg2boolvarargs(ce[0]);
+  const auto pos = varInts(s, ce, 1, "pos");
+  propagators::PresenceData data;
+  data.location = parInts(ce, 2, "location");
+  data.first = parInts(ce, 3, "first");
+  data.last = parInts(ce, 4, "last");
+  const auto n = static_cast<std::size_t>(x.size());
+  checkSize(ce, "location", data.location.size(), n);
+  checkSize(ce, "first", data.first.size(), n);
+  checkSize(ce, "last", data.last.size(), n);
+  for (std::size_t r = 0; r < n; ++r)
+    if (data.first[r] < 0 || data.last[r] < data.first[r] || data.last[r] >= pos.size())
+      fail(ce, "requirement " + std::to_string(r + 1) + ": layers must satisfy 0 <= first <= last < |pos|");
+  propagators::routePresence(s, x, pos, data);
+}
+
+// redplan_leg_timing(array[int] of var int: pos, var int: gap, int: layer, int: locations,
+//                    array[int] of int: type, array[int] of int: mobile, array[int] of int: travel,
+//                    float: coalition_seconds, float: agent_seconds, int: upstream)
+// pos: agents x (layer + 2), agent-major; travel: types x locations x locations [s].
+void postLegTiming(FlatZincSpace& s, const ConExpr& ce) {
+  checkExactly(ce, 10);
+  const auto pos = varInts(s, ce, 0, "pos");
+  Gecode::IntVar gap = s.arg2IntVar(arg(ce, 1));
+  propagators::LegTimingData data;
+  data.layer = parInt(ce, 2, "layer");
+  data.locations = parInt(ce, 3, "locations");
+  data.type = parInts(ce, 4, "type");
+  const auto mobile = parInts(ce, 5, "mobile");
+  const auto travel = parInts(ce, 6, "travel");
+  data.coalitionSeconds = parFloat(ce, 7, "coalition_seconds");
+  data.agentSeconds = parFloat(ce, 8, "agent_seconds");
+  data.upstreamFormula = parInt(ce, 9, "upstream") != 0;
+  const std::size_t agents = data.type.size();
+  checkSize(ce, "mobile", mobile.size(), agents);
+  if (data.layer < 0 || data.locations < 1) fail(ce, "layer must be >= 0 and locations >= 1");
+  checkSize(ce, "pos", static_cast<std::size_t>(pos.size()), agents * static_cast<std::size_t>(data.layer + 2));
+  const std::size_t square = static_cast<std::size_t>(data.locations) * static_cast<std::size_t>(data.locations);
+  if (travel.size() % square != 0) fail(ce, "argument travel is not types x locations x locations");
+  for (std::size_t t = 0; t < travel.size() / square; ++t)
+    data.travel.emplace_back(travel.begin() + static_cast<long>(t * square), travel.begin() + static_cast<long>((t + 1) * square));
+  for (std::size_t a = 0; a < agents; ++a) {
+    if (data.type[a] < 0 || static_cast<std::size_t>(data.type[a]) >= data.travel.size())
+      fail(ce, "argument type: agent " + std::to_string(a + 1) + " has no travel table");
+    data.mobile.push_back(mobile[a] != 0);
+  }
+  propagators::legTiming(s, pos, gap, std::move(data));
+}
+
 /// One registered global: its name and its checked poster.
 struct Global {
   const char* name;
@@ -196,6 +253,8 @@ constexpr Global kGlobals[] = {
     {"redplan_transport_capacity", postTransportCapacity},
     {"redplan_reliability", postReliability},
     {"redplan_energy_bound", postEnergyBound},
+    {"redplan_route_presence", postRoutePresence},
+    {"redplan_leg_timing", postLegTiming},
 };
 
 RefusedCall refused;         // the last refused call (single-threaded parser)

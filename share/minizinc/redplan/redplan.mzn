@@ -38,3 +38,24 @@ predicate redplan_reliability(array[int] of var int: n, var int: ts, var int: te
 % Energy term: e = floor(scale * (sum_a power[a] * used[a]) * h + 1e-7), power >= 0, scale >= 0.
 predicate redplan_energy_bound(array[int] of var bool: used, var int: h, var int: e,
                                array[int] of float: power, float: scale);
+
+% Route presence of one agent: x[r] (it serves requirement r) implies that its position at every
+% layer first[r]..last[r] (0-based layers: pos[first[r] + 1] .. pos[last[r] + 1]) is location[r].
+predicate redplan_route_presence(array[int] of var bool: x, array[int] of var int: pos,
+                                 array[int] of int: location, array[int] of int: first,
+                                 array[int] of int: last);
+
+% Leg timing of gap `layer` (between layers layer and layer+1, 0-based): for every group of agents
+% making the same leg l -> l' (pos[a, layer] = l != l' = pos[a, layer + 1]),
+%   gap >= max over its mobile members of travel[agent_type[a], l, l']
+%          + (if the members arrived in more than one coalition:
+%             ceil(coalition_seconds * #coalitions + agent_seconds * |group|) else 0)
+% where a coalition is the set of members whose last move before the layer was the same leg in
+% the same gap (members that never moved are coalitions of their own). upstream != 0 selects
+% MoreOrg's sum, which for these groups is the same number.
+% pos: agents x (layer + 2), agent-major; agent_type: per agent, 0-based; mobile: per agent, 0/1;
+% travel: types x locations x locations [s], row-major.
+predicate redplan_leg_timing(array[int] of var int: pos, var int: gap, int: layer, int: locations,
+                             array[int] of int: agent_type, array[int] of int: mobile,
+                             array[int] of int: travel, float: coalition_seconds,
+                             float: agent_seconds, int: upstream);

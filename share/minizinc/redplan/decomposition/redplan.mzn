@@ -118,3 +118,58 @@ predicate redplan_energy_bound(array[int] of var bool: used, var int: h, var int
         var float: watts = sum (a in index_set(u) where w[a] != 0.0) (w[a] * bool2float(u[a]));
         var float: v = scale * watts * int2float(h) + 1e-7; }
   in int2float(e) <= v /\ int2float(e) + 1.0 > v;
+
+predicate redplan_route_presence(array[int] of var bool: x, array[int] of var int: pos,
+                                 array[int] of int: location, array[int] of int: first,
+                                 array[int] of int: last) =
+  let { array[int] of var bool: b = array1d(x);
+        array[int] of var int: p = array1d(pos);
+        array[int] of int: loc = array1d(location);
+        array[int] of int: f = array1d(first);
+        array[int] of int: l = array1d(last); }
+  in forall (r in index_set(b)) (b[r] -> forall (k in f[r]..l[r]) (p[k + 1] = loc[r]));
+
+predicate redplan_leg_timing(array[int] of var int: pos, var int: gap, int: layer, int: locations,
+                             array[int] of int: agent_type, array[int] of int: mobile,
+                             array[int] of int: travel, float: coalition_seconds,
+                             float: agent_seconds, int: upstream) =
+  let { int: A = length(agent_type);
+        int: W = layer + 2;   % positions per agent
+        int: L = locations;
+        array[int] of var int: p = array1d(pos);
+        array[int] of int: ty = array1d(agent_type);
+        array[int] of int: mob = array1d(mobile);
+        array[int] of int: tt = array1d(travel);
+        constraint assert(length(p) = A * W, "redplan_leg_timing: pos must be agents x (layer + 2)");
+        % Coalition key of agent a at the layer: the code of its last move before it, or -a.
+        array[1..A] of var int: key = [
+          let { array[int] of var int: q = [p[(a - 1) * W + j + 1] | j in 0..layer]; }
+          in redplan_last_move_key(q, layer, L, -a)
+        | a in 1..A]; }
+  in forall (l in 0..L - 1, l2 in 0..L - 1 where l != l2) (
+       let { array[1..A] of var bool: member = [p[(a - 1) * W + layer + 1] = l /\ p[(a - 1) * W + layer + 2] = l2 | a in 1..A];
+             var int: size = sum (a in 1..A) (bool2int(member[a]));
+             var int: coalitions = sum (a in 1..A) (bool2int(member[a] /\
+                                     forall (b in 1..a - 1) (not (member[b] /\ key[b] = key[a]))));
+             var int: slowest = max ([0] ++ [bool2int(member[a]) * tt[ty[a] * L * L + l * L + l2 + 1]
+                                             | a in 1..A where mob[a] != 0]);
+             var int: rho; 
+             constraint rho = if coalitions > 1
+                              then redplan_ceil_seconds(coalition_seconds, coalitions, agent_seconds, size)
+                              else 0 endif; }
+       in gap >= slowest + rho);
+
+% The key of the last move among positions q[1..k+1] (layers 0..k) before layer k: the move in
+% gap j (q[j+1] != q[j+2]) as (j * L + from) * L + to, latest first; `none` if it never moved.
+function var int: redplan_last_move_key(array[int] of var int: q, int: k, int: L, int: none) =
+  if k = 0 then none
+  else let { int: j = k - 1; }
+       in if q[j + 1] != q[j + 2] then (j * L + q[j + 1]) * L + q[j + 2]
+          else redplan_last_move_key(q, k - 1, L, none) endif
+  endif;
+
+% ceil(ta * c + tb * n) for integral ta, tb (the TransTerrA values) in integer arithmetic.
+function var int: redplan_ceil_seconds(float: ta, var int: c, float: tb, var int: n) =
+  let { constraint assert(ta = int2float(floor(ta)) /\ tb = int2float(floor(tb)),
+                          "redplan_leg_timing decomposition: reconfiguration seconds must be integers"); }
+  in floor(ta) * c + floor(tb) * n;
