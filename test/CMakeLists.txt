@@ -56,3 +56,8 @@ endif()
 add_test(NAME embed_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/embed/run_install_test.sh
   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} "${CMAKE_CXX_COMPILER_LAUNCHER}")
 set_tests_properties(embed_install PROPERTIES TIMEOUT 600)
+if(TARGET fzn-redplan)
+  add_test(NAME fzn_export COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fzn/run_export_tests.sh
+    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(fzn_export PROPERTIES TIMEOUT 900)
+endif()

@@ -37,29 +37,37 @@ predicate redplan_transport_capacity(array[int] of var int: from, array[int] of 
 % A float in [0, 1] (probabilities): bounding every intermediate keeps float solvers finite.
 function var 0.0..1.0: redplan_unit(var float: x) = let { var 0.0..1.0: y; constraint y = x; } in y;
 
+% min(0, x) on a bounded variable: exp of it never overflows (the hazard of te is at least that of ts).
+function var float: redplan_nonpositive(var float: x) =
+  let { var (if has_bounds(x) then min(0.0, lb(x)) else -1e9 endif)..0.0: y = min(x, 0.0); } in y;
+
 % Survival of one instance over [ts, te] (kind 0 constant, 1 exponential, 2 Weibull).
 % Bounded to [0, 1]: float solvers need finite domains for exp and products.
 function var float: redplan_survival(int: kind, float: p, float: lambda, float: eta, float: beta,
                                      var int: ts, var int: te) =
   let { var 0.0..1.0: s;
         constraint if kind = 0 then s = 1.0 - p
-                   elseif kind = 1 then s = redplan_unit(exp(-lambda * int2float(te - ts)))
-                   else s = redplan_unit(exp(redplan_weibull_hazard(ts, eta, beta) - redplan_weibull_hazard(te, eta, beta)))
+                   elseif kind = 1 then s = redplan_unit(exp(-lambda * int2float(max(0, te - ts))))
+                   else s = redplan_unit(exp(redplan_nonpositive(redplan_weibull_hazard(ts, eta, beta)
+                                                                 - redplan_weibull_hazard(te, eta, beta))))
                    endif; }
   in s;
 
 % (t / eta)^beta for t >= 0, as a float (0 at t = 0, where ln is undefined). Every intermediate
 % is computed at the root on a bounded variable (tp = max(t, 1)), then selected by t = 0.
 function var float: redplan_weibull_hazard(var int: t, float: eta, float: beta) =
+  if is_fixed(t) then (if fix(t) <= 0 then 0.0 else pow(int2float(fix(t)) / eta, beta) endif)
+  else
   let { int: lo = max(1, lb(t)); int: hi = max(1, ub(t));
         var lo..hi: tp = max(t, 1);
-        var ln(int2float(lo) / eta)..ln(int2float(hi) / eta): lt = ln(int2float(tp) / eta);
-        float: hmax = pow(int2float(hi) / eta, beta);
-        var 0.0..hmax: hz;
-        constraint hz = exp(beta * lt);
+        % domains widened by a little so that rounding of ln/exp never makes them inconsistent
+        var (ln(int2float(lo) / eta) - 1e-9)..(ln(int2float(hi) / eta) + 1e-9): lt = ln(int2float(tp) / eta);
+        float: hmax = pow(int2float(hi) / eta, beta) * (1.0 + 1e-9) + 1e-9;
+        var 0.0..hmax: hz = exp(beta * lt);
         var 0.0..hmax: h;
         constraint (t = 0 -> h = 0.0) /\ (t > 0 -> h = hz); }
-  in h;
+  in h
+  endif;
 
 % x^k for a probability x and an integer k >= 0, by products (Gecode has no float_pow).
 function var 0.0..1.0: redplan_ipow(var 0.0..1.0: x, int: k) =
