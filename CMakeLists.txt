@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # redplan — planner for reconfigurable multi-robot missions.
 # One static library per folder; the link graph is the dependency graph (docs/architecture.md):
-#   common -> orgmodel -> cp/mission -> cp/temporal -> cp/plan -> flow -> propagators -> cp/model -> search -> app
+#   common -> orgmodel -> cp/mission -> cp/temporal -> cp/plan -> flow -> propagators -> cp/model -> search -> sim -> app
+# (sim/, the failure simulation, sits after search/ because it re-plans with search::solve)
 cmake_minimum_required(VERSION 3.25)
 project(redplan VERSION 0.1.0 LANGUAGES CXX)
 add_compile_definitions(REDPLAN_VERSION="${PROJECT_VERSION}")
@@ -40,6 +41,8 @@ redplan_library(redplan_model       cp/model     DEPS redplan_propagators redpla
   PRIVATE_DEPS fmt::fmt)
 redplan_library(redplan_search      search       DEPS redplan_model gecode::gecode
   PRIVATE_DEPS fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus pugixml::pugixml)
+redplan_library(redplan_sim         sim          DEPS redplan_search
+  PRIVATE_DEPS fmt::fmt)
 
 add_subdirectory(app)
 add_subdirectory(benchmarks)

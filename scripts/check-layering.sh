@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Fails when a folder includes a header from a folder to its right in the dependency chain
-#   common -> orgmodel -> cp/mission -> cp/temporal -> cp/plan -> flow -> propagators -> cp/model -> search -> app
+#   common -> orgmodel -> cp/mission -> cp/temporal -> cp/plan -> flow -> propagators -> cp/model -> search -> sim -> app
 # or when orgmodel/ or flow/ include Gecode (or flow/ includes mission types).
 set -u
 cd "$(dirname "$0")/.."
-order=(common orgmodel cp/mission cp/temporal cp/plan flow propagators cp/model search app)
+order=(common orgmodel cp/mission cp/temporal cp/plan flow propagators cp/model search sim app)
 status=0
 for i in "${!order[@]}"; do
   dir=${order[$i]}

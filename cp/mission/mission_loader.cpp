@@ -5,6 +5,7 @@
 // dozens of times and the model value is immutable.
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <map>
 #include <mutex>
 
@@ -40,6 +41,13 @@ MissionResult loadFromSpec(SpecResult read, const LoadOptions& options) {
     if (name.empty()) {
       name = spec.organizationModel;
       where = spec.organizationModelPos;
+      // A relative model path in the file is relative to the mission file (bundled missions name
+      // their TOML model this way, e.g. missions/sim/), like any path inside a document.
+      std::error_code ec;
+      const std::filesystem::path beside = std::filesystem::path(spec.file).parent_path() / name;
+      if (!name.empty() && name.find("://") == std::string::npos && std::filesystem::path(name).is_relative() &&
+          std::filesystem::is_regular_file(beside, ec))
+        name = beside.lexically_normal().string();
     }
     if (name.empty()) {
       name = std::string(kDefaultOrganizationModel);

@@ -21,6 +21,7 @@
 #include <unistd.h>
 #include <vector>
 
+#include "test/redplan_process.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -29,23 +30,9 @@ using redplan::test::kRedplanExe;
 
 namespace {
 
-struct Run {
-  int code = -1;
-  std::string out;
-};
-
+using Run = redplan::test::ProcessRun;
 /// Run `redplan <args>` with stdout captured and stderr discarded.
-Run runRedplan(const std::string& args) {
-  const std::string cmd = kRedplanExe.string() + " " + args + " 2>/dev/null";
-  Run r;
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+Run runRedplan(const std::string& args) { return redplan::test::runRedplanQuiet(args); }
 
 /// Single-quoted for the shell (appended piecewise: GCC 12 warns falsely on "'" + s + "'").
 std::string quoted(const fs::path& p) {

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Loading bundled missions and plans for the simulation tests.
+#pragma once
+
+#include <doctest/doctest.h>
+
+#include <memory>
+#include <string>
+
+#include "cp/mission/mission_reader.hpp"
+#include "cp/plan/plan_json.hpp"
+#include "cp/plan/verifier.hpp"
+#include "test_paths.hpp"
+
+namespace redplan::test {
+
+/// A mission file, loaded and validated.
+inline std::shared_ptr<const cp::Mission> loadMissionFile(const std::filesystem::path& file) {
+  cp::LoadOptions options;
+  options.catalog = orgmodel::Catalog::fromEnvironment();
+  auto result = cp::loadMission(file, options);
+  INFO(result.diagnostics.format());
+  REQUIRE(result.mission);
+  return result.mission;
+}
+
+/// A plan file, which must verify against `mission`.
+inline cp::Plan loadVerifiedPlan(const cp::Mission& mission, const std::filesystem::path& file) {
+  Diagnostics diags;
+  auto plan = cp::readPlanFile(file, diags);
+  INFO(diags.format());
+  REQUIRE(plan);
+  const auto report = cp::verifyPlan(mission, *plan, plan->options);
+  std::string all;
+  for (const auto& v : report.violations) all += v.message + "\n";
+  INFO(all);
+  REQUIRE(report.valid());
+  return *plan;
+}
+
+/// Every violation as "kind: message" lines.
+inline std::string describeViolations(const cp::VerificationReport& r) {
+  std::string all;
+  for (const auto& v : r.violations) all += std::string(cp::toString(v.kind)) + ": " + v.message + "\n";
+  return all;
+}
+
+}  // namespace redplan::test
