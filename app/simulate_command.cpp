@@ -162,7 +162,7 @@ const CommandRegistration kRegistration{45, [](CLI::App& root, ExitCode& exitCod
                                               "--replan re-solves after a failure");
   addMissionSourceOptions(*cmd, args->source);
   cmd->add_option("PLAN", args->planFile, "plan JSON file")->required();
-  cmd->add_option("--runs", args->runs, "number of simulated runs (default 1000)")->check(CLI::Range(1, 100000000));
+  cmd->add_option("--runs", args->runs, "number of simulated runs (default 1000)")->check(CLI::Range(1, 10000000));
   cmd->add_option("--seed", args->seed, "master seed (default 1); run i draws from a stream of (seed, i)");
   cmd->add_option("--semantics", args->semantics,
                   "formula: the structure the reliability formula describes, requirement by requirement; physical "

@@ -17,6 +17,7 @@ packages=(
   libfmt-dev               # formatting
   doctest-dev              # unit tests
   clang libclang-rt-14-dev # libFuzzer targets run inside `make test`
+  jq                       # benchmark scripts read --json output (simulate.sh, upstream_comparison.sh)
 )
 
 missing=()

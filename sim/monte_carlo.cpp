@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The Monte-Carlo driver (monte_carlo.hpp): runs are independent and deterministic given
-// (seed, run index); workers take run indices from a shared counter and write each outcome into
-// its slot; aggregation then walks the slots in run order.
+// (seed, run index); workers take run indices of a block from a shared counter and write each
+// outcome into its slot; aggregation then walks the slots in run order.
 #include "sim/monte_carlo.hpp"
 
 #include <algorithm>
@@ -66,34 +66,20 @@ SimulationReport simulate(const std::shared_ptr<const cp::Mission>& mission, con
   const auto table = ComponentTable::build(*mission, orgmodel::ReliabilityOptions{}.defaultModel);
   const auto compiled = compilePlan(*mission, plan, table);
 
-  std::vector<RunOutcome> outcomes(options.runs);
-  std::atomic<std::size_t> next{0}, done{0};
+  // Runs go in blocks: the workers fill one block's slots, then the block is folded into the
+  // report in run order, so memory stays bounded and the result is independent of the threads.
+  constexpr std::size_t kBlock = 1 << 14;
+  std::vector<RunOutcome> outcomes;
+  std::atomic<std::size_t> done{0};
   std::mutex progressMutex;
   const std::size_t step = std::max<std::size_t>(1, options.runs / 10);
-  auto worker = [&] {
-    for (std::size_t i = next++; i < options.runs; i = next++) {
-      outcomes[i] = runOnce(mission, plan, compiled, table, options, i);
-      const auto d = ++done;
-      if (progress && (d % step == 0 || d == options.runs)) {
-        std::lock_guard lock(progressMutex);
-        progress(d, options.runs);
-      }
-    }
-  };
-  const auto start = std::chrono::steady_clock::now();
-  const unsigned threads = std::max(1u, std::min<unsigned>(options.threads, static_cast<unsigned>(std::max<std::size_t>(1, options.runs))));
-  std::vector<std::thread> pool;
-  for (unsigned k = 1; k < threads; ++k) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
-
+  const unsigned threads = std::max(1u, std::min<unsigned>(options.threads, static_cast<unsigned>(std::min<std::size_t>(
+                                                                                 kBlock, std::max<std::size_t>(1, options.runs)))));
   SimulationReport rep;
-  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   rep.runs = options.runs;
   rep.seed = options.seed;
   rep.semantics = options.semantics;
   rep.threads = threads;
-  rep.runsPerSecond = rep.seconds > 0.0 ? double(options.runs) / rep.seconds : 0.0;
   for (const auto& r : compiled.requirements) {
     RequirementStats s;
     s.label = r.label;
@@ -109,7 +95,7 @@ SimulationReport simulate(const std::shared_ptr<const cp::Mission>& mission, con
   std::map<std::string, std::size_t> causes;
   if (options.replan) rep.replan = ReplanStats{};
   double replanSeconds = 0.0;
-  for (const auto& o : outcomes) {
+  auto fold = [&](const RunOutcome& o) {
     bool all = true;
     for (std::size_t i = 0; i < o.held.size(); ++i) {
       rep.requirements[i].held += o.held[i];
@@ -137,7 +123,30 @@ SimulationReport simulate(const std::shared_ptr<const cp::Mission>& mission, con
         st.maxSeconds = std::max(st.maxSeconds, ev.seconds);
       }
     }
+  };
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t first = 0; first < options.runs; first += kBlock) {
+    const std::size_t count = std::min(kBlock, options.runs - first);
+    outcomes.assign(count, RunOutcome{});
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+      for (std::size_t i = next++; i < count; i = next++) {
+        outcomes[i] = runOnce(mission, plan, compiled, table, options, first + i);
+        const auto d = ++done;
+        if (progress && (d % step == 0 || d == options.runs)) {
+          std::lock_guard lock(progressMutex);
+          progress(d, options.runs);
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned k = 1; k < threads; ++k) pool.emplace_back(worker);
+    worker();
+    for (auto& th : pool) th.join();
+    for (const auto& o : outcomes) fold(o);
   }
+  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  rep.runsPerSecond = rep.seconds > 0.0 ? double(options.runs) / rep.seconds : 0.0;
   if (rep.replan && rep.replan->replans > 0) rep.replan->meanSeconds = replanSeconds / double(rep.replan->replans);
   for (auto& s : rep.requirements) {
     s.observed = options.runs ? double(s.held) / double(options.runs) : 0.0;
