@@ -18,6 +18,7 @@ packages=(
   doctest-dev              # unit tests
   clang libclang-rt-14-dev # libFuzzer targets run inside `make test`
   jq                       # benchmark scripts read --json output (simulate.sh, upstream_comparison.sh)
+  minizinc flatzinc        # MiniZinc route: fzn-redplan tests, Gecode's FlatZinc library and solver config
 )
 
 missing=()
