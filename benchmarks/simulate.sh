@@ -52,6 +52,11 @@ for name in sim-spare sim-spread; do
   "$exe" simulate "$mission" "$plan" --runs "$replanRuns" --seed "$seed" --threads "$threads" --replan \
     --replan-time-limit 10 --json >"$out/$name-replan.json" 2>/dev/null
 done
+# re-planning on the paper plan: few runs, each re-plan solve is bounded by 10 s
+IFS='|' read -r _ mission plan <<<"$(printf '%s\n' "${rows[@]}" | grep "^paper|")"
+echo "simulate.sh: paper replan" >&2
+"$exe" simulate "$mission" "$plan" --runs "${PAPER_REPLAN_RUNS:-10}" --seed "$seed" --threads "$threads" --replan \
+  --max-replans 1 --replan-time-limit 10 --json >"$out/paper-replan.json" 2>/dev/null
 # throughput on the paper plan, one and two threads
 IFS='|' read -r _ mission plan <<<"$(printf '%s\n' "${rows[@]}" | grep "^paper|")"
 for sem in formula physical; do
@@ -85,11 +90,13 @@ done
     jq -r '"physical first breaking failure: \(.first_failure.runs) runs; time quantiles 10/50/90 %: \(.first_failure.quantiles[0]|floor) / \(.first_failure.quantiles[2]|floor) / \(.first_failure.quantiles[4]|floor) s; causes: \([.first_failure.causes[:4][] | "\(.cause) \(.runs)"] | join(", "))"' "$p"
     echo
   done
-  echo "## Re-planning (physical semantics, --replan, $replanRuns runs, bab with a 10 s limit per re-plan)"
+  echo "## Re-planning (physical semantics, --replan, bab with a 10 s limit per re-plan)"
+  echo
+  echo "$replanRuns runs for the bundled plans; ${PAPER_REPLAN_RUNS:-10} runs and one re-plan per run (--max-replans 1) for the paper plan."
   echo
   echo "| plan | unrepaired success | recovered success | runs that re-planned | re-plans | with a plan | verified | invalid remainders | stopped by the limit | mean / max re-plan time [s] |"
   echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---|"
-  for name in sim-spare sim-spread; do
+  for name in sim-spare sim-spread paper; do
     jq -r --arg n "$name" '"| \($n) | \(.mission_success*10000|round/10000) | \(.recovered_success*10000|round/10000) | \(.replan.runs_with_replan) | \(.replan.replans) | \(.replan.solved) | \(.replan.verified) | \(.replan.invalid_remainders) | \(.replan.limit_reached) | \(.replan.mean_seconds*1000|round/1000) / \(.replan.max_seconds*1000|round/1000) |"' "$out/$name-replan.json"
   done
   echo
