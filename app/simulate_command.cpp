@@ -125,6 +125,11 @@ ExitCode runSimulate(const SimulateArgs& args) {
   }
   const auto loaded = loadPlanAndMission("simulate", args.source, args.planFile, cp::SemanticOverrides{}, false);
   if (!loaded) return ExitCode::BadInput;
+  if (loaded->plan.status == cp::PlanStatus::Infeasible || loaded->plan.status == cp::PlanStatus::Unknown) {
+    std::cerr << fmt::format("{}: error: the plan has status {} and assigns nothing: nothing to simulate\n",
+                             args.planFile, cp::toString(loaded->plan.status));
+    return ExitCode::BadInput;
+  }
   const auto report = cp::verifyPlan(*loaded->mission, loaded->plan, loaded->options);
   if (!report.valid()) {
     std::cerr << fmt::format("{}: error: not a valid plan of {} ({} violation{}; `redplan verify` lists them)\n",

@@ -193,4 +193,8 @@ TEST_CASE("redplan simulate: --json keys, thread-independent output, bad input e
   CHECK(runRedplan((dir / "sim-spread.xml").string() + " " + (dir / "sim-spare.plan.json").string() + " --runs 5").code ==
         2);  // a plan of another mission
   CHECK(runRedplan(files + " --runs 5 --semantics formula --replan").code == 2);  // the formula cannot re-plan
+  const auto tiny = test::kMissionsDir / "tiny";
+  CHECK(runRedplan((tiny / "infeasible-in-time.xml").string() + " " + (tiny / "infeasible-in-time.plan.json").string() +
+                   " --runs 5")
+            .code == 2);  // an infeasible plan assigns nothing
 }
