@@ -18,6 +18,7 @@
 
 #include "app/command_registry.hpp"
 #include "app/mission_options.hpp"
+#include "app/plan_viewer.hpp"
 #include "common/version.hpp"
 #include "cp/mission/mission_reader.hpp"
 #include "cp/plan/plan_json.hpp"
@@ -36,6 +37,7 @@ struct SolveArgs {
   std::map<std::string, std::string> values;  // option name -> text given on the command line
   std::map<std::string, bool> flags;          // Bool options given on the command line
   std::map<std::string, CLI::Option*> given;  // to ask CLI11 whether a flag was used
+  std::string view;                           // --view: HTML plan viewer written beside the plan
 };
 
 /// Names the shared mission options already use; the table's aliases must not collide.
@@ -215,6 +217,10 @@ ExitCode runSolve(const SolveArgs& args) {
   std::cerr << diags.format();  // warnings (e.g. TemPl keys without meaning)
   if (args.printOptions) std::cout << search::printOptions(o) << "\n";
 
+  if (!args.view.empty() && !checkOutputPath(args.view, "--view", diags)) {
+    std::cerr << diags.format();
+    return ExitCode::BadInput;
+  }
   Diagnostics loadDiags;
   auto load = toLoadOptions(args.mission, loadDiags);
   if (!load) {
@@ -239,6 +245,14 @@ ExitCode runSolve(const SolveArgs& args) {
     const cp::Plan plan = result.best ? *result.best : emptyPlan(result, o, args.mission.mission);
     if (!cp::writePlanFile(o.output.planFile, plan, d)) std::cerr << d.format();
   }
+  if (!args.view.empty()) {  // the viewer of the final plan (the empty one without a plan)
+    Diagnostics d;
+    const cp::Plan plan = result.best ? *result.best : emptyPlan(result, o, args.mission.mission);
+    if (writePlanViewer(args.view, *loaded.mission, plan, plan.options, o.output.planFile, d))
+      std::cerr << "plan viewer: " << args.view << "\n";
+    else
+      std::cerr << d.format();
+  }
   if (o.output.json)
     std::cout << summaryJson(result, o).dump(2) << "\n";
   else
@@ -260,6 +274,7 @@ const CommandRegistration kRegistration(30, [](CLI::App& root, ExitCode& code) {
   addMissionOptions(*cmd, args->mission);
   cmd->add_option("--config", args->config, "options file: TOML (see --print-options) or an upstream TemPl configuration XML");
   cmd->add_option("--weights", args->weights, "cost weights alpha,beta,epsilon (default 1,-100,-10)");
+  cmd->add_option("--view", args->view, "also write the HTML plan viewer of the final plan to this file (see redplan view)");
   cmd->add_flag("--print-options", args->printOptions, "print the effective options (TOML) on stdout before solving");
   addTableOptions(*cmd, *args);
   cmd->callback([args, &code] { code = runSolve(*args); });

@@ -17,6 +17,8 @@ packages=(
   libfmt-dev               # formatting
   doctest-dev              # unit tests
   clang libclang-rt-14-dev # libFuzzer targets run inside `make test`
+  chromium                 # the plan viewer's tests load its page in a real (headless) browser
+  libpng-dev               # ... and decode the browser's screenshot
 )
 
 missing=()

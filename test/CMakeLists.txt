@@ -35,6 +35,9 @@ redplan_test_folder(propagators  redplan_propagators)
 redplan_test_folder(cp/model     redplan_model)
 redplan_test_folder(search       redplan_search)
 redplan_test_folder(app          redplan_search)
+# The plan viewer tests decode the browser's screenshot (test/app/view_cli_test.cpp).
+find_package(PNG REQUIRED)
+target_link_libraries(test_app PRIVATE PNG::PNG)
 
 # Layering: orgmodel/ and flow/ never include Gecode; no folder includes one to its right.
 add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-layering.sh
