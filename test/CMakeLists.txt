@@ -35,6 +35,7 @@ redplan_test_folder(flow         redplan_flow glpk::glpk)
 redplan_test_folder(propagators  redplan_propagators)
 redplan_test_folder(cp/model     redplan_model)
 redplan_test_folder(search       redplan_search)
+redplan_test_folder(sim          redplan_sim)
 redplan_test_folder(app          redplan_search)
 redplan_test_folder(api          redplan_api)
 # The plan viewer tests decode the browser's screenshot (test/app/view_cli_test.cpp).
