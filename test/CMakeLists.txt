@@ -38,6 +38,9 @@ redplan_test_folder(search       redplan_search)
 redplan_test_folder(sim          redplan_sim)
 redplan_test_folder(app          redplan_search)
 redplan_test_folder(api          redplan_api)
+# The plan viewer tests decode the browser's screenshot (test/app/view_cli_test.cpp).
+find_package(PNG REQUIRED)
+target_link_libraries(test_app PRIVATE PNG::PNG)
 
 # Layering: orgmodel/ and flow/ never include Gecode; no folder includes one to its right.
 add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-layering.sh
