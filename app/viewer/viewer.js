@@ -647,5 +647,28 @@
   slider.value = String(Math.round(1000 * t0 / horizon));
   setTime(horizon * Number(slider.value) / 1000);
 
+  // A link can open the page on a pinned selection and a time:
+  // plan.html#agent=SherpaTT%230&t=3600 (or requirement=ID, leg=INDEX, location=NAME).
+  function applyFragment() {
+    const params = new URLSearchParams(location.hash.replace(/^#/, ''));
+    let sel = null;
+    const r = requirements.find((x) => String(x.id) === params.get('requirement'));
+    const l = legs[Number(params.get('leg'))];
+    if (agentByName.has(params.get('agent'))) sel = selectAgent(params.get('agent'));
+    else if (r) sel = selectRequirement(r);
+    else if (params.has('leg') && l) sel = selectLeg(l);
+    else if (locByName.has(params.get('location'))) sel = selectLocation(params.get('location'));
+    pinned = sel ? { element: null, selection: sel } : null;
+    show(sel);
+    const t = Number(params.get('t'));
+    if (params.has('t') && Number.isFinite(t)) {
+      const clamped = Math.max(0, Math.min(horizon, t));
+      slider.value = String(Math.round(1000 * clamped / horizon));
+      setTime(clamped);
+    }
+  }
+  if (location.hash.length > 1) applyFragment();
+  window.addEventListener('hashchange', applyFragment);
+
   root.dataset.viewerReady = 'true';
 })();

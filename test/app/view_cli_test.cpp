@@ -104,7 +104,7 @@ std::string withoutScripts(const std::string& dom) {
 
 /// Load `page` in headless chromium (no network: every host resolves to nothing), dump its DOM
 /// and take a 1400x1700 screenshot in the same run.
-Browsed browse(const std::string& exe, const fs::path& page) {
+Browsed browse(const std::string& exe, const fs::path& page, const std::string& fragment = "") {
   Browsed b;
   b.screenshot = fs::path(page).replace_extension(".png");
   const fs::path err = fs::path(page).replace_extension(".stderr");
@@ -117,7 +117,7 @@ Browsed browse(const std::string& exe, const fs::path& page) {
                           " --host-resolver-rules='MAP * ~NOTFOUND'"
                           " --enable-logging=stderr --v=0 --user-data-dir=" + profile.string() +
                           " --window-size=1400,1700 --screenshot=" + b.screenshot.string() +
-                          " --dump-dom file://" + fs::absolute(page).string() + " 2>" + err.string();
+                          " --dump-dom 'file://" + fs::absolute(page).string() + fragment + "' 2>" + err.string();
   const Run r = shell(cmd);
   CHECK(r.code == 0);
   b.dom = withoutScripts(r.out);
@@ -226,14 +226,22 @@ void checkPageAgainstPlan(const Browsed& b, const fs::path& mission, const fs::p
   CHECK(px.colours >= 64);
 }
 
-/// Some <tag> element with `attribute` (name="value") has the class `bad` (a violation mark).
-bool marked(const std::string& dom, const std::string& tag, const std::string& attribute) {
-  const std::regex element("<" + tag + " [^>]*>"), badClass(R"( class="([^"]* )?bad[ "])");
+/// Some <tag> element with `attribute` (name="value") has the class `cls`.
+bool hasClass(const std::string& dom, const std::string& tag, const std::string& attribute, const std::string& cls) {
+  const std::regex element("<" + tag + " [^>]*>"), badClass(" class=\"([^\"]* )?" + cls + "[ \"]");
   for (auto it = std::sregex_iterator(dom.begin(), dom.end(), element); it != std::sregex_iterator(); ++it) {
     const std::string e = it->str();
     if (e.find(" " + attribute) != std::string::npos && std::regex_search(e, badClass)) return true;
   }
   return false;
+}
+/// ... marked as the place of a violation.
+bool marked(const std::string& dom, const std::string& tag, const std::string& attribute) {
+  return hasClass(dom, tag, attribute, "bad");
+}
+/// ... lit by the current selection.
+bool highlighted(const std::string& dom, const std::string& tag, const std::string& attribute) {
+  return hasClass(dom, tag, attribute, "hl");
 }
 
 std::string tiny(const std::string& f) { return (kMissionsDir / "tiny" / f).string(); }
@@ -270,6 +278,21 @@ TEST_CASE("view: a cartesian mission renders, and the page names no http or http
   const Browsed b = browse(exe, page);
   checkPageAgainstPlan(b, mission, plan);
   CHECK(b.dom.find("cartesian x/y") != std::string::npos);
+
+  // Highlighting across the views and the time slider, driven by the page's link fragment (the
+  // same code a click runs): SherpaTT#1 at 3000 s, on its way depot -> siteB carrying Payload#2.
+  const Browsed lit = browse(exe, page, "#agent=SherpaTT%231&t=3000");
+  CHECK(lit.console.empty());
+  CHECK(std::regex_search(lit.dom, std::regex("<body class=\"focus\"")));
+  CHECK(highlighted(lit.dom, "g", "data-route=\"SherpaTT#1\""));   // map
+  CHECK(highlighted(lit.dom, "g", "data-row=\"SherpaTT#1\""));     // timeline
+  CHECK(highlighted(lit.dom, "tr", "data-requirement=\"0\""));     // table: the requirements it serves
+  CHECK(highlighted(lit.dom, "tr", "data-requirement=\"3\""));
+  CHECK(!highlighted(lit.dom, "tr", "data-requirement=\"1\""));    // ... and not the others
+  CHECK(!highlighted(lit.dom, "g", "data-route=\"SherpaTT#0\""));
+  CHECK(!highlighted(lit.dom, "g", "data-row=\"SherpaTT#0\""));
+  CHECK(lit.dom.find("t = 0:50:00 (3,000 s)") != std::string::npos);
+  CHECK(std::regex_search(lit.dom, std::regex("<b>depot → siteB: </b><span[^>]*>SherpaTT#1</span><span[^>]*>Payload#2</span>")));
 }
 
 TEST_CASE("view: a latitude/longitude corpus mission renders") {
