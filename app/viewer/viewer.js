@@ -224,8 +224,11 @@
   const statusClass = { optimal: 'good', feasible: 'neutral', infeasible: 'bad', unknown: 'bad' }[status] || 'neutral';
   html('span', { class: 'badge ' + statusClass, id: 'status' }, badges, status);
   const nViol = verification.violations.length;
-  html('span', { class: 'badge ' + (verification.valid ? 'good' : 'bad'), id: 'verdict' }, badges,
-    verification.valid ? 'verified: valid' : 'INVALID: ' + nViol + ' violation' + (nViol === 1 ? '' : 's'));
+  // A run without a plan (infeasible, limit) writes no assignment: nothing to verify, the page shows the mission.
+  const noAssignment = plan.times.length === 0 && legs.length === 0 && requirements.every((r) => !r.inPlan);
+  html('span', { class: 'badge ' + (noAssignment ? 'neutral' : verification.valid ? 'good' : 'bad'), id: 'verdict' }, badges,
+    noAssignment ? 'no plan: the mission is shown' : verification.valid ? 'verified: valid'
+      : 'INVALID: ' + nViol + ' violation' + (nViol === 1 ? '' : 's'));
   document.getElementById('files').textContent = 'mission ' + mission.file + ' · plan ' + (plan.file || '(not written)') +
     (plan.generator ? ' · made by ' + plan.generator : '') + ' · ' + agents.length + ' agents, ' + legs.length +
     ' legs, ' + requirements.length + ' requirements, horizon ' + clock(horizon);
@@ -545,7 +548,8 @@
     if (bad.reqs.has(String(r.id))) tr.classList.add('bad');
     html('td', {}, tr, 'r' + r.id + (r.start ? ' (start)' : '') + (r.unknown ? ' (not in mission)' : ''));
     html('td', { 'data-loc': r.location }, tr, r.location);
-    html('td', {}, tr, r.from + '–' + r.to + '  [' + clock(times.get(r.from)) + ', ' + clock(times.get(r.to)) + ']');
+    const when = (tp) => (times.has(tp) ? clock(times.get(tp)) : '–');
+    html('td', {}, tr, r.from + '–' + r.to + '  [' + when(r.from) + ', ' + when(r.to) + ']');
     html('td', {}, tr, r.functionalities.concat(r.counts.map((c) => c.type + ' ' + c.min + (c.max !== c.min ? '..' + c.max : '')))
       .join(', '));
     const td = html('td', {}, tr);
@@ -554,7 +558,7 @@
       const chip = html('span', { class: 'agent-chip', 'data-agent': n, style: 'background:' + (a ? a.color : '#888') }, td, n);
       interactive(chip, () => selectAgent(n), () => (a ? agentTip(a) : n));
     }
-    const rel = r.reliability ?? r.recomputedReliability;
+    const rel = r.inPlan ? r.reliability ?? r.recomputedReliability : null;
     html('td', { class: 'num' }, tr, num(rel, 6));
     html('td', { class: r.satisfied ? 'yes' : 'no' }, tr, r.satisfied ? 'yes' : 'no');
     html('td', { class: 'issues' }, tr, (violationsOfReq.get(String(r.id)) || []).map((v) => v.message).join('\n'));
