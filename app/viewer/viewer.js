@@ -224,8 +224,11 @@
   const statusClass = { optimal: 'good', feasible: 'neutral', infeasible: 'bad', unknown: 'bad' }[status] || 'neutral';
   html('span', { class: 'badge ' + statusClass, id: 'status' }, badges, status);
   const nViol = verification.violations.length;
-  html('span', { class: 'badge ' + (verification.valid ? 'good' : 'bad'), id: 'verdict' }, badges,
-    verification.valid ? 'verified: valid' : 'INVALID: ' + nViol + ' violation' + (nViol === 1 ? '' : 's'));
+  // A run without a plan (infeasible, limit) writes no assignment: nothing to verify, the page shows the mission.
+  const noAssignment = plan.times.length === 0 && legs.length === 0 && requirements.every((r) => !r.inPlan);
+  html('span', { class: 'badge ' + (noAssignment ? 'neutral' : verification.valid ? 'good' : 'bad'), id: 'verdict' }, badges,
+    noAssignment ? 'no plan: the mission is shown' : verification.valid ? 'verified: valid'
+      : 'INVALID: ' + nViol + ' violation' + (nViol === 1 ? '' : 's'));
   document.getElementById('files').textContent = 'mission ' + mission.file + ' · plan ' + (plan.file || '(not written)') +
     (plan.generator ? ' · made by ' + plan.generator : '') + ' · ' + agents.length + ' agents, ' + legs.length +
     ' legs, ' + requirements.length + ' requirements, horizon ' + clock(horizon);
@@ -545,7 +548,8 @@
     if (bad.reqs.has(String(r.id))) tr.classList.add('bad');
     html('td', {}, tr, 'r' + r.id + (r.start ? ' (start)' : '') + (r.unknown ? ' (not in mission)' : ''));
     html('td', { 'data-loc': r.location }, tr, r.location);
-    html('td', {}, tr, r.from + '–' + r.to + '  [' + clock(times.get(r.from)) + ', ' + clock(times.get(r.to)) + ']');
+    const when = (tp) => (times.has(tp) ? clock(times.get(tp)) : '–');
+    html('td', {}, tr, r.from + '–' + r.to + '  [' + when(r.from) + ', ' + when(r.to) + ']');
     html('td', {}, tr, r.functionalities.concat(r.counts.map((c) => c.type + ' ' + c.min + (c.max !== c.min ? '..' + c.max : '')))
       .join(', '));
     const td = html('td', {}, tr);
@@ -554,7 +558,7 @@
       const chip = html('span', { class: 'agent-chip', 'data-agent': n, style: 'background:' + (a ? a.color : '#888') }, td, n);
       interactive(chip, () => selectAgent(n), () => (a ? agentTip(a) : n));
     }
-    const rel = r.reliability ?? r.recomputedReliability;
+    const rel = r.inPlan ? r.reliability ?? r.recomputedReliability : null;
     html('td', { class: 'num' }, tr, num(rel, 6));
     html('td', { class: r.satisfied ? 'yes' : 'no' }, tr, r.satisfied ? 'yes' : 'no');
     html('td', { class: 'issues' }, tr, (violationsOfReq.get(String(r.id)) || []).map((v) => v.message).join('\n'));
@@ -646,6 +650,29 @@
   const t0 = Number.isFinite(firstMove) ? firstMove : 0;
   slider.value = String(Math.round(1000 * t0 / horizon));
   setTime(horizon * Number(slider.value) / 1000);
+
+  // A link can open the page on a pinned selection and a time:
+  // plan.html#agent=SherpaTT%230&t=3600 (or requirement=ID, leg=INDEX, location=NAME).
+  function applyFragment() {
+    const params = new URLSearchParams(location.hash.replace(/^#/, ''));
+    let sel = null;
+    const r = requirements.find((x) => String(x.id) === params.get('requirement'));
+    const l = legs[Number(params.get('leg'))];
+    if (agentByName.has(params.get('agent'))) sel = selectAgent(params.get('agent'));
+    else if (r) sel = selectRequirement(r);
+    else if (params.has('leg') && l) sel = selectLeg(l);
+    else if (locByName.has(params.get('location'))) sel = selectLocation(params.get('location'));
+    pinned = sel ? { element: null, selection: sel } : null;
+    show(sel);
+    const t = Number(params.get('t'));
+    if (params.has('t') && Number.isFinite(t)) {
+      const clamped = Math.max(0, Math.min(horizon, t));
+      slider.value = String(Math.round(1000 * clamped / horizon));
+      setTime(clamped);
+    }
+  }
+  if (location.hash.length > 1) applyFragment();
+  window.addEventListener('hashchange', applyFragment);
 
   root.dataset.viewerReady = 'true';
 })();
