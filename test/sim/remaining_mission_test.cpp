@@ -81,7 +81,7 @@ TEST_CASE("remaining mission: with nothing failed the rest of the plan is a plan
   checkRestOfPlan(*mission, plan, true);
 }
 
-TEST_CASE("remaining mission: carried payloads; only the reconfiguration of groups formed before t is charged again") {
+TEST_CASE("remaining mission: carried payloads, only the reconfiguration of groups formed before t is charged again") {
   const auto mission = test::loadMissionFile(test::kMissionsDir / "tiny" / "relay-three-sites.xml");
   const auto plan = test::loadVerifiedPlan(*mission, test::kMissionsDir / "tiny" / "relay-three-sites.plan.json");
   checkRestOfPlan(*mission, plan, false);
