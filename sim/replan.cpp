@@ -46,8 +46,10 @@ ReplannedRun replanRun(const std::shared_ptr<const cp::Mission>& original, const
     return it == originalId.end() ? AgentId{} : it->second;
   };
 
+  // Each round plays the plan in force (its times shifted by `origin`) up to its first break,
+  // decides what that settles, and re-plans the rest; a round without a break ends the run.
   for (int round = 0;; ++round) {
-    const CompiledPlan cp = round == 0 ? compiled
+    const CompiledPlan active = round == 0 ? compiled
                                        : compilePlan(*mission, current, table, *original,
                                                      [&](const std::string& n) {
                                                        auto it = toOriginal.find(n);
@@ -56,26 +58,26 @@ ReplannedRun replanRun(const std::shared_ptr<const cp::Mission>& original, const
                                                      origin);
     std::vector<Breakdown> br;
     std::vector<std::size_t> target;  // index in the original compiled plan
-    std::size_t first = cp.requirements.size();
-    for (std::size_t i = 0; i < cp.requirements.size(); ++i) {
-      const auto& r = cp.requirements[i];
+    std::size_t first = active.requirements.size();
+    for (std::size_t i = 0; i < active.requirements.size(); ++i) {
+      const auto& r = active.requirements[i];
       br.push_back(physicalBreakdown(r, table, failures));
       auto it = byFileId.find(r.fileIds.front());
       target.push_back(it == byFileId.end() ? compiled.requirements.size() : it->second);
-      if (!holds(r, br[i]) && (first == cp.requirements.size() || br[i].time < br[first].time)) first = i;
+      if (!holds(r, br[i]) && (first == active.requirements.size() || br[i].time < br[first].time)) first = i;
     }
     auto decide = [&](std::size_t i, bool ok) {
       if (target[i] < run.held.size() && run.held[target[i]] == kUndecided) run.held[target[i]] = ok ? 1 : 0;
     };
-    if (first == cp.requirements.size() || round >= options.maxReplans) {
-      for (std::size_t i = 0; i < cp.requirements.size(); ++i) decide(i, holds(cp.requirements[i], br[i]));
+    if (first == active.requirements.size() || round >= options.maxReplans) {
+      for (std::size_t i = 0; i < active.requirements.size(); ++i) decide(i, holds(active.requirements[i], br[i]));
       break;
     }
     const double tb = std::max(origin, br[first].time);
     ExecutionState state;
     state.time = tb - origin;
-    for (std::size_t i = 0; i < cp.requirements.size(); ++i) {
-      const auto& r = cp.requirements[i];
+    for (std::size_t i = 0; i < active.requirements.size(); ++i) {
+      const auto& r = active.requirements[i];
       if (r.te <= tb) decide(i, holds(r, br[i]));
       if (!holds(r, br[i]) && br[i].time <= tb) {
         state.broken.insert(r.id);
