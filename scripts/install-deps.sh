@@ -17,7 +17,10 @@ packages=(
   libfmt-dev               # formatting
   doctest-dev              # unit tests
   clang libclang-rt-14-dev # libFuzzer targets run inside `make test`
+  jq                       # benchmark scripts read --json output (simulate.sh, upstream_comparison.sh)
   minizinc flatzinc        # MiniZinc route: fzn-redplan tests, Gecode's FlatZinc library and solver config
+  chromium                 # the plan viewer's tests load its page in a real (headless) browser
+  libpng-dev               # ... and decode the browser's screenshot
 )
 
 missing=()
