@@ -10,6 +10,7 @@
 //   routePresence       an assigned agent is at its requirement's location while it lasts
 //   layerDistance       travel between requirements of one agent bounds the durations
 //   flowFeasibility     the immobile agents can be carried as a multi-commodity flow
+//   nogoodCheck         a shared store of learnt nogoods over position and assignment variables
 #pragma once
 
 #include "propagators/argument_error.hpp"
@@ -18,6 +19,7 @@
 #include "propagators/flow_feasibility.hpp"
 #include "propagators/layer_distance.hpp"
 #include "propagators/leg_timing.hpp"
+#include "propagators/nogood_store.hpp"
 #include "propagators/reliability_bound.hpp"
 #include "propagators/route_presence.hpp"
 #include "propagators/transport_capacity.hpp"
