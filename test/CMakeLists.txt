@@ -35,8 +35,12 @@ redplan_test_folder(flow         redplan_flow glpk::glpk)
 redplan_test_folder(propagators  redplan_propagators)
 redplan_test_folder(cp/model     redplan_model)
 redplan_test_folder(search       redplan_search)
+redplan_test_folder(sim          redplan_sim)
 redplan_test_folder(app          redplan_search)
 redplan_test_folder(api          redplan_api)
+# The plan viewer tests decode the browser's screenshot (test/app/view_cli_test.cpp).
+find_package(PNG REQUIRED)
+target_link_libraries(test_app PRIVATE PNG::PNG)
 
 # Layering: orgmodel/ and flow/ never include Gecode; no folder includes one to its right.
 add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-layering.sh
@@ -56,3 +60,8 @@ endif()
 add_test(NAME embed_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/embed/run_install_test.sh
   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} "${CMAKE_CXX_COMPILER_LAUNCHER}")
 set_tests_properties(embed_install PROPERTIES TIMEOUT 600)
+if(TARGET fzn-redplan)
+  add_test(NAME fzn_export COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fzn/run_export_tests.sh
+    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(fzn_export PROPERTIES TIMEOUT 900)
+endif()
