@@ -82,8 +82,12 @@ void Inference::collectClasses() {
   const auto add = [&](const RdfTerm& t) {
     if (t.isIri() && t.value != owl("Thing") && t.value != owl("Nothing")) m_.classes[t.value].iri = t.value;
   };
-  for (const auto* t : g_.withObject(rdf("type"), owl("Class"))) add(RdfTerm{RdfTerm::Kind::Iri, t->subject, {}});
-  for (const auto* t : g_.withObject(rdf("type"), rdfs("Class"))) add(RdfTerm{RdfTerm::Kind::Iri, t->subject, {}});
+  // Anonymous class expressions (blank nodes typed owl:Class) are read where they are used, never
+  // as classes of their own: nothing can name them, and `om convert` would write them out.
+  for (const auto* t : g_.withObject(rdf("type"), owl("Class")))
+    if (!startsWith(t->subject, "_:")) add(RdfTerm{RdfTerm::Kind::Iri, t->subject, {}});
+  for (const auto* t : g_.withObject(rdf("type"), rdfs("Class")))
+    if (!startsWith(t->subject, "_:")) add(RdfTerm{RdfTerm::Kind::Iri, t->subject, {}});
   for (const auto& pred : {rdfs("subClassOf"), owl("equivalentClass")})
     for (const auto* t : g_.withPredicate(pred)) {
       if (!startsWith(t->subject, "_:")) add(RdfTerm{RdfTerm::Kind::Iri, t->subject, {}});

@@ -5,16 +5,16 @@
 // per bullet of the validation and explanation items, named after it.
 #include <doctest/doctest.h>
 
-#include <cstdio>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <unistd.h>
 
+#include "test/shell_run.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -43,17 +43,10 @@ std::string slurp(const fs::path& p) {
 /// `redplan <args>`: exit code, stdout and stderr.
 Run runRedplan(const std::string& args) {
   const fs::path err = tempPath("stderr.txt");
-  const std::string cmd = kRedplanExe.string() + " " + args + " 2>" + err.string();
-  Run r;
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = slurp(err);
+  const auto r = redplan::test::runShell(kRedplanExe.string() + " " + args + " 2>" + err.string());
+  Run out{r.code, r.out, slurp(err)};
   fs::remove(err);
-  return r;
+  return out;
 }
 
 fs::path writeTemp(const std::string& name, const std::string& text) {
@@ -321,6 +314,16 @@ TEST_SUITE("app") {
     CHECK(runRedplan("analyse " + mission.string() + " " + plan.string()).code == 0);
     fs::remove(mission);
     fs::remove(plan);
+  }
+
+  TEST_CASE("org model: om convert writes no blank-node classes") {
+    const auto out = tempPath("converted.toml");
+    const Run r = runRedplan("om convert http://www.rock-robotics.org/2015/12/projects/TransTerrA " + out.string());
+    CHECK(r.code == 0);
+    const std::string toml = slurp(out);
+    CHECK(toml.find("[classes]") != std::string::npos);
+    CHECK(toml.find("\"_:") == std::string::npos);
+    fs::remove(out);
   }
 
   TEST_CASE("documentation: README, the user documentation and every --help text name no file outside the repository") {

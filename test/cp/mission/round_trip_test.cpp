@@ -63,7 +63,8 @@ TEST_SUITE("cp/mission") {
       MESSAGE("SKIPPED: corpus not found at " << test::kCorpusDir.string());
       return;
     }
-    CHECK(checkRoundTrips(missionFiles(test::kCorpusDir / "templ")) >= 40);
+    // 39 since the four VRP benchmarks without a vehicle velocity are rejected (docs/semantics-notes.md C2).
+    CHECK(checkRoundTrips(missionFiles(test::kCorpusDir / "templ")) >= 39);
   }
 
   TEST_CASE("reader: legacy missions are normalised with a warning for each tolerance") {
