@@ -37,16 +37,10 @@
 #include <vector>
 
 #include "flow/multi_commodity_flow.hpp"
+#include "propagators/flow_check_mode.hpp"
 #include "propagators/nogood_store.hpp"
 
 namespace redplan::propagators {
-
-/// When the transport flow is checked.
-enum class FlowCheckMode {
-  Off,     ///< never (only the per-leg aggregate, propagators/transport_capacity.hpp)
-  Leaves,  ///< exact integral flow once every mobile position and immobile assignment is fixed
-  Lp,      ///< Leaves, plus the LP relaxation once the assignments are fixed (at mobile fixings)
-};
 
 /// The plain tables the check needs (no mission types). Mobile agents m in [0, M), immobile
 /// agents i in [0, I); positions are location indices; layers 0..layers-1.

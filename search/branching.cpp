@@ -27,21 +27,15 @@ std::vector<int> requirementsInLayerOrder(const cp::ModelInstance& in) {
   return order;
 }
 
-int layersOf(const cp::MissionModel& m) {
-  const int agents = static_cast<int>(m.instance().agents.size());
-  return agents == 0 ? 0 : m.positions().size() / agents;
-}
-
 /// Positions of the agents with mobility `mobile`, agent-major (what the route brancher reads).
 Gecode::IntVarArgs positionsAgentMajor(const cp::MissionModel& m, bool mobile, int& agents) {
   const auto& in = m.instance();
-  const int layers = layersOf(m);
   Gecode::IntVarArgs v;
   agents = 0;
-  for (std::size_t a = 0; a < in.agents.size(); ++a) {
-    if (in.types[static_cast<std::size_t>(in.agents[a].type)].mobile != mobile) continue;
+  for (int a = 0; a < in.agentCount(); ++a) {
+    if (in.isMobile(a) != mobile) continue;
     ++agents;
-    for (int k = 0; k < layers; ++k) v << m.position(static_cast<int>(a), k);
+    v << m.route(a);
   }
   return v;
 }
@@ -52,20 +46,6 @@ std::vector<int> distanceTable(const cp::ModelInstance& in) {
   for (const auto& row : in.distance)
     for (double x : row) d.push_back(static_cast<int>(std::min(2e9, std::round(x))));
   return d;
-}
-
-/// Value of a layer-major position (index i = layer * agents + agent): stay where the agent was
-/// at the previous layer if that is still possible (a cheap plan mostly waits: energy counts the
-/// horizon, not the distance), else the smallest location. Branching x = v / x != v stays complete.
-int stayWhereItWas(const Gecode::Space& home, Gecode::IntVar x, int i) {
-  const auto& m = static_cast<const cp::MissionModel&>(home);
-  const int agents = static_cast<int>(m.instance().agents.size());
-  const int a = i % agents, k = i / agents;
-  if (k > 0) {
-    const Gecode::IntVar prev = m.position(a, k - 1);
-    if (prev.assigned() && x.in(prev.val())) return prev.val();
-  }
-  return x.min();
 }
 
 }  // namespace
@@ -96,17 +76,14 @@ void postMissionBranching(cp::MissionModel& model, const SearchOptions& opts, st
   else
     branch(model, comp, INT_VAR_NONE(), INT_VAL_MIN());
   branch(model, rows, BOOL_VAR_NONE(), BOOL_VAL_MAX());
-  const int layers = layersOf(model);
+  const int layers = in.layerCount();
   if (opts.branching == Branching::Staged) {
     // Every agent's position at layer k before any at layer k+1, mobile and immobile together:
     // the carrying, pool-sharing and timing propagators then see whole layer gaps, and a payload
     // is placed while the carriers of that gap are known. Measured against agent-by-agent routes
     // (docs/search.md, "Route order"): never worse on the corpus, and the only order that finds a
     // plan for test-mission-5 and transterra-mission-0.7 at all.
-    IntVarArgs layerMajor;
-    for (int k = 0; k < layers; ++k)
-      for (int a = 0; a < agents; ++a) layerMajor << model.position(a, k);
-    branch(model, layerMajor, INT_VAR_NONE(), INT_VAL(&stayWhereItWas));
+    branch(model, model.positionsLayerMajor(), INT_VAR_NONE(), INT_VAL(&cp::MissionModel::layerMajorStayValue));
     branch(model, model.times(), INT_VAR_NONE(), INT_VAL_MIN());
     branch(model, model.cost(), INT_VAL_MIN());
     return;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Large neighbourhood search as an outer loop of small engines (included by engine.hpp).
+// Large neighbourhood search as an outer loop of small engines (runEngine's Strategy::Lns).
 //
 // Each neighbourhood is a clone of the root with a random part of the best solution's decisions
 // kept (Gecode::relax, probability lnsRelaxProbability of freeing a decision, from a seeded Rnd)
@@ -20,8 +20,15 @@
 #pragma once
 
 #include <gecode/int.hh>
+#include <gecode/search.hh>
 
 #include <algorithm>
+#include <cstdint>
+
+// The engine's types and helpers (EngineResult, gecodeOptions, detail::drain, LimitStop). engine.hpp
+// includes this header at its end for runEngine; included first, this header pulls in the whole of
+// engine.hpp, whose declaration of runLns precedes the definition below (#pragma once ends the cycle).
+#include "search/engine.hpp"
 
 namespace redplan::search {
 

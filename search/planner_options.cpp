@@ -125,21 +125,26 @@ OptionSpec optionalRealOpt(RowHead h, Ref ref, double min, double max) {
   return s;
 }
 
-/// An enum option; `names[i]` is the name of enumerator i, `fromName` the matching parser.
-template <class Ref, class Parse>
-OptionSpec choiceOpt(RowHead h, Ref ref, std::vector<std::string> names, Parse fromName) {
+/// An enum option over its {enumerator, name} table; `parse` reads a name (an enum with
+/// accepted aliases passes its own parser; by default, the table's names).
+template <class Ref, class Table, class Parse>
+OptionSpec choiceOpt(RowHead h, Ref ref, const Table& table, Parse parse) {
+  const std::vector<std::string> names = namesOf(table);
   OptionSpec s{h.name, h.alias, OptionKind::Choice, 0, 0, names, h.help, h.templKey, {}, {}, {}};
-  s.get = [ref, names](const PlannerOptions& o) {
-    return names.at(static_cast<std::size_t>(ref(const_cast<PlannerOptions&>(o))));
-  };
-  s.set = [ref, names, fromName](PlannerOptions& o, std::string_view t) -> std::string {
-    auto v = fromName(t);
+  s.get = [ref, &table](const PlannerOptions& o) { return std::string(nameOf(table, ref(const_cast<PlannerOptions&>(o)))); };
+  s.set = [ref, names, parse](PlannerOptions& o, std::string_view t) -> std::string {
+    auto v = parse(t);
     if (!v) return fmt::format("expected one of {}, got '{}'", fmt::join(names, "|"), t);
     ref(o) = *v;
     return {};
   };
   s.numeric = [](const PlannerOptions&) -> std::optional<double> { return std::nullopt; };
   return s;
+}
+
+template <class Ref, class Table>
+OptionSpec choiceOpt(RowHead h, Ref ref, const Table& table) {
+  return choiceOpt(h, ref, table, [&table](std::string_view t) { return valueOf(table, t); });
 }
 
 template <class Ref>
@@ -154,16 +159,15 @@ OptionSpec textOpt(RowHead h, Ref ref) {
   return s;
 }
 
-/// A flow.* row: after setting PlannerOptions::flow, copy it to ModelOptions::flow, which is
-/// what the model reads (the two stay equal whatever sets them through the table).
-OptionSpec mirrorFlow(OptionSpec s) {
-  auto set = s.set;
-  s.set = [set](PlannerOptions& o, std::string_view t) -> std::string {
-    std::string err = set(o, t);
-    o.model.flow = o.flow;
-    return err;
-  };
-  return s;
+/// The {metric, name} table of model.distance, names from cp/mission's toString.
+const std::vector<EnumName<cp::DistanceMetric>>& distanceMetricNames() {
+  using M = cp::DistanceMetric;
+  static const std::vector<EnumName<M>> table = [] {
+    std::vector<EnumName<M>> t;
+    for (M m : {M::Auto, M::Euclidean, M::GreatCircle, M::LegacySwappedMercator}) t.push_back({m, cp::toString(m)});
+    return t;
+  }();
+  return table;
 }
 
 #define REDPLAN_REF(path) [](PlannerOptions& o) -> auto& { return o.path; }
@@ -174,8 +178,7 @@ std::vector<OptionSpec> buildTable() {
   std::vector<OptionSpec> t;
   // search
   t.push_back(choiceOpt({"search.strategy", "strategy", "engine: dfs (first plan), bab, rbs-luby, rbs-geometric, lns", ""},
-                        REDPLAN_REF(search.strategy),
-                        {"dfs", "bab", "rbs-luby", "rbs-geometric", "lns"}, parseStrategy));
+                        REDPLAN_REF(search.strategy), kStrategyNames));
   t.push_back(realOpt({"search.time-limit", "time-limit", "wall-clock limit in seconds (0 = none)", so + "total_timeout_in_s"},
                       REDPLAN_REF(search.timeLimitSeconds), 0, 1e9));
   t.push_back(intOpt({"search.node-limit", "node-limit", "node limit (0 = none)", ""},
@@ -210,26 +213,20 @@ std::vector<OptionSpec> buildTable() {
   t.push_back(choiceOpt({"search.branching", "branching",
                          "branchers: staged (compositions, agents, routes layer by layer), model-default, or "
                          "staged-agent-routes (routes agent by agent, immobile ones from the transport flow)", ""},
-                        REDPLAN_REF(search.branching), {"staged", "model-default", "staged-agent-routes"},
-                        [](std::string_view s) -> std::optional<Branching> {
-                          if (s == "staged") return Branching::Staged;
-                          if (s == "model-default") return Branching::ModelDefault;
-                          if (s == "staged-agent-routes") return Branching::StagedAgentRoutes;
-                          return std::nullopt;
-                        }));
-  // flow: the model reads ModelOptions::flow; PlannerOptions::flow mirrors it (mirrorFlow).
-  t.push_back(mirrorFlow(boolOpt({"flow.integral", "", "integral flows (false: LP relaxation only, a bound)", ""},
-                                 REDPLAN_REF(flow.integral))));
-  t.push_back(mirrorFlow(boolOpt({"flow.fast-path", "", "successive shortest paths when exact", ""},
-                                 REDPLAN_REF(flow.allowFastPath))));
-  t.push_back(mirrorFlow(boolOpt({"flow.explain", "", "minimise explanations of infeasible transport (false: first sound set)", ""},
-                                 REDPLAN_REF(flow.explain))));
-  t.push_back(mirrorFlow(intOpt({"flow.max-explanation-solves", "", "cap on MIP re-solves per explanation", ""},
-                                REDPLAN_REF(flow.maxExplanationSolves), 0, 1e6)));
-  t.push_back(mirrorFlow(realOpt({"flow.lp-time-limit", "", "time limit per LP solve in seconds (0 = none)", ""},
-                                 REDPLAN_REF(flow.limits.timeLimitSeconds), 0, 1e9)));
-  t.push_back(mirrorFlow(intOpt({"flow.lp-iteration-limit", "", "simplex iterations per LP (0 = none)", ""},
-                                REDPLAN_REF(flow.limits.iterationLimit), 0, 1e9)));
+                        REDPLAN_REF(search.branching), kBranchingNames));
+  // flow: how the model solves the transport flow (ModelOptions::flow).
+  t.push_back(boolOpt({"flow.integral", "", "integral flows (false: LP relaxation only, a bound)", ""},
+                      REDPLAN_REF(model.flow.integral)));
+  t.push_back(boolOpt({"flow.fast-path", "", "successive shortest paths when exact", ""},
+                      REDPLAN_REF(model.flow.allowFastPath)));
+  t.push_back(boolOpt({"flow.explain", "", "minimise explanations of infeasible transport (false: first sound set)", ""},
+                      REDPLAN_REF(model.flow.explain)));
+  t.push_back(intOpt({"flow.max-explanation-solves", "", "cap on MIP re-solves per explanation", ""},
+                      REDPLAN_REF(model.flow.maxExplanationSolves), 0, 1e6));
+  t.push_back(realOpt({"flow.lp-time-limit", "", "time limit per LP solve in seconds (0 = none)", ""},
+                      REDPLAN_REF(model.flow.limits.timeLimitSeconds), 0, 1e9));
+  t.push_back(intOpt({"flow.lp-iteration-limit", "", "simplex iterations per LP (0 = none)", ""},
+                      REDPLAN_REF(model.flow.limits.iterationLimit), 0, 1e9));
   // model
   const std::string ru = so + "role-usage/";
   t.push_back(intOpt({"model.psi-mobile", "psi-mobile", "extra mobile agents per requirement beyond a minimal composition", ru + "mobile/bound-offset"},
@@ -251,28 +248,13 @@ std::vector<OptionSpec> buildTable() {
   t.push_back(boolOpt({"model.templ-compat", "templ-compat", "upstream readings of minCard/maxCard and min/maxDistinct", ""},
                       REDPLAN_REF(model.semantics.templCompat)));
   t.push_back(choiceOpt({"model.rho", "", "reconfiguration-time formula: paper or upstream", ""},
-                        REDPLAN_REF(model.semantics.rho), {"paper", "upstream"},
-                        [](std::string_view s) { return cp::parseRhoVariant(s); }));
-  // Names in enumerator order of cp::DistanceMetric; parsed by cp/mission's parser.
+                        REDPLAN_REF(model.semantics.rho), cp::kRhoVariantNames));
+  // Names are cp/mission's (toString); its parser also takes the alias "euclidean".
   t.push_back(choiceOpt({"model.distance", "", "distance metric: auto, cartesian, great-circle, legacy-swapped-mercator", ""},
-                        REDPLAN_REF(model.semantics.distance),
-                        {"auto", "cartesian", "great-circle", "legacy-swapped-mercator"},
+                        REDPLAN_REF(model.semantics.distance), distanceMetricNames(),
                         [](std::string_view s) { return cp::parseDistanceMetric(std::string(s)); }));
-  t.push_back(choiceOpt({"model.formulation", "", "route formulation: layered or visits (docs/model.md)", ""},
-                        REDPLAN_REF(model.formulation), {"layered", "visits"},
-                        [](std::string_view s) -> std::optional<cp::RouteFormulation> {
-                          if (s == "layered") return cp::RouteFormulation::Layered;
-                          if (s == "visits") return cp::RouteFormulation::Visits;
-                          return std::nullopt;
-                        }));
   t.push_back(choiceOpt({"model.flow-check", "flow-check", "transport flow check: off, leaves (once mobile routes are fixed) or lp (also a relaxed flow while they are open)", ""},
-                        REDPLAN_REF(model.flowCheck), {"off", "leaves", "lp"},
-                        [](std::string_view s) -> std::optional<cp::FlowCheck> {
-                          if (s == "off") return cp::FlowCheck::Off;
-                          if (s == "leaves") return cp::FlowCheck::Leaves;
-                          if (s == "lp") return cp::FlowCheck::Lp;
-                          return std::nullopt;
-                        }));
+                        REDPLAN_REF(model.flowCheck), propagators::kFlowCheckModeNames));
   t.push_back(boolOpt({"model.flow-nogoods", "", "learn nogoods from infeasible transport flows", ""},
                       REDPLAN_REF(model.flowNogoods)));
   t.push_back(boolOpt({"model.symmetry-breaking", "", "lex-order interchangeable agents", ""},
@@ -380,23 +362,9 @@ std::string printOptions(const PlannerOptions& options) {
   return out;
 }
 
-std::string_view toString(Strategy s) {
-  switch (s) {
-    case Strategy::Dfs: return "dfs";
-    case Strategy::Bab: return "bab";
-    case Strategy::RbsLuby: return "rbs-luby";
-    case Strategy::RbsGeometric: return "rbs-geometric";
-    case Strategy::Lns: return "lns";
-  }
-  return "bab";
-}
+std::string_view toString(Strategy s) { return nameOf(kStrategyNames, s); }
 
-std::optional<Strategy> parseStrategy(std::string_view s) {
-  for (Strategy v : {Strategy::Dfs, Strategy::Bab, Strategy::RbsLuby, Strategy::RbsGeometric,
-                     Strategy::Lns})
-    if (toString(v) == s) return v;
-  return std::nullopt;
-}
+std::optional<Strategy> parseStrategy(std::string_view s) { return valueOf(kStrategyNames, s); }
 
 std::uint32_t deriveSeed(std::uint64_t masterSeed, std::uint64_t stream) {
   std::uint64_t z = masterSeed + 0x9e3779b97f4a7c15ULL * (stream + 1);

@@ -10,6 +10,7 @@
 // (a pointer to member cannot reach `model.semantics.alpha`).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -19,8 +20,8 @@
 #include <vector>
 
 #include "common/diagnostic.hpp"
+#include "common/enum_names.hpp"
 #include "cp/model/model_options.hpp"
-#include "flow/multi_commodity_flow.hpp"
 
 namespace redplan::search {
 
@@ -33,12 +34,24 @@ enum class Strategy {
   Lns,           ///< large neighbourhood search around the best plan, with periodic complete runs
 };
 
+/// Option names of the strategies (search.strategy).
+inline constexpr std::array<EnumName<Strategy>, 5> kStrategyNames{{{Strategy::Dfs, "dfs"},
+                                                                   {Strategy::Bab, "bab"},
+                                                                   {Strategy::RbsLuby, "rbs-luby"},
+                                                                   {Strategy::RbsGeometric, "rbs-geometric"},
+                                                                   {Strategy::Lns, "lns"}}};
+
 /// Which branchers search/ posts on the root (search/branching.hpp).
 enum class Branching {
   Staged,        ///< compositions and agents in layer order, then every route layer by layer, times
   ModelDefault,  ///< the model's own default (cp::MissionModel::branchDefault)
   StagedAgentRoutes,  ///< as Staged, but mobile routes agent by agent, then immobile ones from the flow
 };
+
+/// Option names of the branchings (search.branching).
+inline constexpr std::array<EnumName<Branching>, 3> kBranchingNames{{{Branching::Staged, "staged"},
+                                                                     {Branching::ModelDefault, "model-default"},
+                                                                     {Branching::StagedAgentRoutes, "staged-agent-routes"}}};
 
 /// Engine, restarts and limits.
 struct SearchOptions {
@@ -71,10 +84,7 @@ struct OutputOptions {
 /// The whole tree. The master seed is the only source of randomness of a run.
 struct PlannerOptions {
   SearchOptions search;    ///< engine, restarts, limits
-  /// Exact transport flow (integrality, fast path, explanations, LP limits). The model reads
-  /// model.flow; the option table sets both, code that sets this directly must copy it there.
-  flow::FlowOptions flow;
-  cp::ModelOptions model;  ///< model (formulation, ψ) and semantics shared with the verifier
+  cp::ModelOptions model;  ///< model (ψ, checks, transport flow) and semantics shared with the verifier
   OutputOptions output;    ///< printing and files
   std::uint64_t seed = 1;  ///< master seed
 };

@@ -75,11 +75,7 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
                   SolutionObserver* observer) {
   SolveResult result;
   const auto t0 = Clock::now();
-  // The model reads its own copy of the flow options; callers that fill PlannerOptions::flow
-  // directly (not through the option table, which sets both) must reach it too.
-  cp::ModelOptions modelOptions = options.model;
-  modelOptions.flow = options.flow;
-  auto built = cp::buildModelInstance(mission, modelOptions);
+  auto built = cp::buildModelInstance(mission, options.model);
   result.diagnostics = built.diagnostics;
   if (!built.instance) {
     result.status = SolveStatus::ModelError;

@@ -49,11 +49,14 @@ inline constexpr int kUnreachableSeconds = 1 << 29;
 /// the largest requirement power bound active there.
 [[nodiscard]] long long missionPowerFloor(const ModelInstance& in);
 
-/// Post the bounds above into the model (time bounds on times(); per-layer power rows) and return
-/// the power-floor variable f (f = sum of floor power of the used agents, f <= true power) for the
-/// energy bound. Layered formulation: also tau(layer k) >= earliest arrival at position(a, k), and
-/// with agent sequencing the travel between two requirements of one agent, on the times and (layer
-/// distance, propagators/layer_distance.hpp) on `durations` (per requirement, = te - ts).
-[[nodiscard]] Gecode::IntVar postCostBounds(MissionModel& model, const Gecode::IntVarArgs& durations);
+/// Post the time bounds above: tau(ts) of a satisfied requirement from its compositions and from
+/// its counts (the j-th earliest arrival of a type serves j agents), and tau(layer k) >= earliest
+/// arrival at position(a, k).
+void postArrivalBounds(MissionModel& model);
+
+/// Post the power floor and return its variable f (f = sum of floor power of the used agents,
+/// f <= true power; per layer, the largest requirement powers of the locations fit in f) for the
+/// energy bound.
+[[nodiscard]] Gecode::IntVar postPowerFloor(MissionModel& model);
 
 }  // namespace redplan::cp

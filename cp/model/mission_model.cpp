@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Posting the mission model (docs/model.md): times, compositions, assignments, layered routes,
-// transport capacity, leg timing, model constraints, symmetry breaking and the cost.
+// Posting the mission model: one post function per constraint family of docs/model.md
+// ("Constraints, and why"), called in that order by the constructor. The cost bounds
+// (cost_bounds.cpp), agent sequencing (agent_sequencing.cpp) and the transport flow check
+// (transport_flow_model.cpp) have files of their own.
 #include "cp/model/mission_model.hpp"
 
 #include <algorithm>
@@ -8,6 +10,7 @@
 #include <stdexcept>
 
 #include "cp/model/cost_bounds.hpp"
+#include "cp/model/position_value.hpp"
 #include "propagators/composition_support.hpp"
 #include "propagators/energy_bound.hpp"
 #include "propagators/leg_timing.hpp"
@@ -26,31 +29,37 @@ int requirementMinSeconds(const SemanticOptions& sem) {
   return std::max(1, static_cast<int>(std::ceil(sem.minActivitySeconds - 1e-9)));
 }
 
-int nReq(const ModelInstance& in) { return static_cast<int>(in.requirements.size()); }
-int nTypes(const ModelInstance& in) { return static_cast<int>(in.types.size()); }
-int nAgents(const ModelInstance& in) { return static_cast<int>(in.agents.size()); }
-int nLayers(const ModelInstance& in) { return static_cast<int>(in.layerOrder.size()); }
-int nLoc(const ModelInstance& in) { return static_cast<int>(in.locations.size()); }
+/// `x` clipped to Gecode's integer range.
+int clipInt(long long x) { return static_cast<int>(std::min<long long>(x, Int::Limits::max)); }
+
 }  // namespace
 
 MissionModel::MissionModel(std::shared_ptr<const ModelInstance> instance) : instance_(std::move(instance)) {
   const auto& in = *instance_;
   if (in.layerOrder.empty()) throw std::invalid_argument("MissionModel: instance has no timepoints");
+  const int R = in.requirementCount(), T = in.typeCount(), A = in.agentCount();
   times_ = IntVarArray(*this, static_cast<int>(in.timepoints.size()), 0, std::max(0, in.horizonMax));
-  composition_ = IntVarArray(*this, nReq(in) * nTypes(in), 0, Int::Limits::max);
-  counts_ = IntVarArray(*this, nReq(in) * nTypes(in), 0, Int::Limits::max);
-  assignment_ = BoolVarArray(*this, nReq(in) * nAgents(in), 0, 1);
-  positions_ = IntVarArray(*this, nAgents(in) * nLayers(in), 0, std::max(0, nLoc(in) - 1));
-  satisfied_ = BoolVarArray(*this, nReq(in), 0, 1);
-  used_ = BoolVarArray(*this, nAgents(in), 0, 1);
-  reliability_ = IntVarArray(*this, nReq(in), 0, in.options.safetyResolution);
+  composition_ = IntVarArray(*this, R * T, 0, Int::Limits::max);
+  counts_ = IntVarArray(*this, R * T, 0, Int::Limits::max);
+  assignment_ = BoolVarArray(*this, R * A, 0, 1);
+  positions_ = IntVarArray(*this, A * in.layerCount(), 0, std::max(0, in.locationCount() - 1));
+  satisfied_ = BoolVarArray(*this, R, 0, 1);
+  used_ = BoolVarArray(*this, A, 0, 1);
+  reliability_ = IntVarArray(*this, R, 0, in.options.safetyResolution);
   postTime();
   postCompositions();
-  if (in.options.formulation == RouteFormulation::Visits) postRoutesVisits();
-  else postRoutesLayered();
-  if (in.options.formulation == RouteFormulation::Layered) postTransportFlow();
+  postPresence();
+  postTransport();
+  postLegTiming();
+  postOccupancy();
+  postUsed();
+  postTransportFlow();
   postModelConstraints();
   if (in.options.symmetryBreaking) postSymmetryBreaking();
+  const IntVarArgs durations = postReliabilityAndSafety();
+  postArrivalBounds(*this);
+  if (in.options.agentSequencing) postAgentSequencing(durations);
+  postEnergy(postPowerFloor(*this));
   postCost();
 }
 
@@ -66,48 +75,27 @@ MissionModel::MissionModel(MissionModel& other)
   satisfied_.update(*this, other.satisfied_);
   used_.update(*this, other.used_);
   reliability_.update(*this, other.reliability_);
-  satCount_.update(*this, other.satCount_);
   safety_.update(*this, other.safety_);
-  power_.update(*this, other.power_);
   energyTerm_.update(*this, other.energyTerm_);
   cost_.update(*this, other.cost_);
 }
 
 Space* MissionModel::copy() { return new MissionModel(*this); }
 
-IntVar MissionModel::composition(int r, int t) const { return composition_[r * nTypes(*instance_) + t]; }
-IntVar MissionModel::count(int r, int t) const { return counts_[r * nTypes(*instance_) + t]; }
-BoolVar MissionModel::assigned(int r, int a) const { return assignment_[r * nAgents(*instance_) + a]; }
-IntVar MissionModel::position(int a, int layer) const { return positions_[a * nLayers(*instance_) + layer]; }
+IntVar MissionModel::composition(int r, int t) const { return composition_[r * instance_->typeCount() + t]; }
+IntVar MissionModel::count(int r, int t) const { return counts_[r * instance_->typeCount() + t]; }
+BoolVar MissionModel::assigned(int r, int a) const { return assignment_[r * instance_->agentCount() + a]; }
+IntVar MissionModel::position(int a, int layer) const { return positions_[a * instance_->layerCount() + layer]; }
 
-IntVarArgs MissionModel::mobilePositions() const {
-  IntVarArgs v;
-  const auto& in = *instance_;
-  for (int k = 0; k < nLayers(in); ++k)
-    for (int a = 0; a < nAgents(in); ++a)
-      if (in.types[static_cast<std::size_t>(in.agents[static_cast<std::size_t>(a)].type)].mobile) v << position(a, k);
-  return v;
-}
-
-IntVarArgs MissionModel::immobilePositions() const {
-  IntVarArgs v;
-  const auto& in = *instance_;
-  for (int k = 0; k < nLayers(in); ++k)
-    for (int a = 0; a < nAgents(in); ++a)
-      if (!in.types[static_cast<std::size_t>(in.agents[static_cast<std::size_t>(a)].type)].mobile) v << position(a, k);
-  return v;
-}
-
+// Time: the layer order is a linear extension of the qualitative network, so times follow it
+// through gap variables (leg timing bounds a gap itself, a duration is the sum of its gaps);
+// qualitative relations, duration bounds, and every requirement lasts at least min-activity.
 void MissionModel::postTime() {
   const auto& in = *instance_;
-  const auto& sem = in.options.semantics;
-  const int K = nLayers(in);
-  rel(*this, times_[in.layerOrder[0]] == 0);
-  // The layer order is a linear extension of the qualitative network: times follow it. The gaps
-  // are variables of their own so that leg timing bounds them and durations add them up.
+  const int K = in.layerCount();
+  rel(*this, times_[in.layerOrder.front()] == 0);
   gaps_ = IntVarArray(*this, std::max(0, K - 1), 0, std::max(0, in.horizonMax));
-  for (int k = 0; k + 1 < K; ++k)
-    rel(*this, times_[in.layerOrder[static_cast<std::size_t>(k + 1)]] == times_[in.layerOrder[static_cast<std::size_t>(k)]] + gaps_[k]);
+  for (int k = 0; k + 1 < K; ++k) rel(*this, layerTime(k + 1) == layerTime(k) + gaps_[k]);
   for (const auto& r : in.relations) {
     switch (r.kind) {
       case ModelRelation::Kind::Less: rel(*this, times_[r.lhs] + 1 <= times_[r.rhs]); break;
@@ -118,29 +106,32 @@ void MissionModel::postTime() {
   }
   for (const auto& d : in.durations) {
     rel(*this, times_[d.from] < times_[d.to]);
-    if (d.min >= 0) rel(*this, times_[d.to] - times_[d.from] >= static_cast<int>(std::min<long long>(d.min, Int::Limits::max)));
-    if (d.max >= 0) rel(*this, times_[d.to] - times_[d.from] <= static_cast<int>(std::min<long long>(d.max, Int::Limits::max)));
+    if (d.min >= 0) rel(*this, times_[d.to] - times_[d.from] >= clipInt(d.min));
+    if (d.max >= 0) rel(*this, times_[d.to] - times_[d.from] <= clipInt(d.max));
   }
-  const int minActivity = requirementMinSeconds(sem);
+  const int minActivity = requirementMinSeconds(in.options.semantics);
   for (const auto& r : in.requirements) rel(*this, times_[r.to] - times_[r.from] >= minActivity);
-  horizon_ = times_[in.layerOrder[static_cast<std::size_t>(K - 1)]];
+  horizon_ = layerTime(K - 1);
 }
 
+// Composition: the chosen minimal composition ranges over the admissible ones (plus zero with
+// allow-partial), the counts cover it and sum the assignments, psi caps the extra agents.
 void MissionModel::postCompositions() {
   const auto& in = *instance_;
-  const int T = nTypes(in), A = nAgents(in);
+  const int T = in.typeCount(), A = in.agentCount();
   const auto perType = in.agentsPerType();
-  for (int r = 0; r < nReq(in); ++r) {
-    const auto& req = in.requirements[static_cast<std::size_t>(r)];
+  for (int r = 0; r < in.requirementCount(); ++r) {
+    const auto& req = in.requirement(r);
     IntVarArgs comp, cnt;
     for (int t = 0; t < T; ++t) {
+      const int pool = perType[static_cast<std::size_t>(t)];
       comp << composition(r, t);
       cnt << count(r, t);
-      rel(*this, composition(r, t) <= perType[static_cast<std::size_t>(t)]);
-      rel(*this, count(r, t) <= std::min(perType[static_cast<std::size_t>(t)], req.maxCount[static_cast<std::size_t>(t)]));
+      rel(*this, composition(r, t) <= pool);
+      rel(*this, count(r, t) <= std::min(pool, req.maxCount[static_cast<std::size_t>(t)]));
       BoolVarArgs members;
       for (int a = 0; a < A; ++a)
-        if (in.agents[static_cast<std::size_t>(a)].type == t) members << assigned(r, a);
+        if (in.agent(a).type == t) members << assigned(r, a);
       linear(*this, members, IRT_EQ, count(r, t));
       rel(*this, count(r, t) >= composition(r, t));
     }
@@ -165,7 +156,7 @@ void MissionModel::postCompositions() {
       rel(*this, satisfied_[r] == (sum(comp) >= 1));
       for (int t = 0; t < T; ++t) rel(*this, count(r, t) <= perType[static_cast<std::size_t>(t)] * satisfied_[r]);
     }
-    // ψ: agents beyond the chosen minimal composition, per requirement, mobile / immobile.
+    // psi: agents beyond the chosen minimal composition, per requirement, mobile / immobile.
     IntVarArgs extraMobile, extraImmobile;
     for (int t = 0; t < T; ++t) {
       IntVar extra = expr(*this, count(r, t) - composition(r, t));
@@ -176,153 +167,131 @@ void MissionModel::postCompositions() {
   }
 }
 
-void MissionModel::postRoutesLayered() {
+// Presence: every agent starts at its start location; serving r fixes its position over r's
+// layers, and an impossible position forbids serving (an agent is in one place at a time).
+void MissionModel::postPresence() {
   const auto& in = *instance_;
-  const int A = nAgents(in), K = nLayers(in), L = nLoc(in), R = nReq(in), T = nTypes(in);
-  // Start positions and presence.
   propagators::PresenceData presence;
   for (const auto& req : in.requirements) {
     presence.location.push_back(req.location);
     presence.first.push_back(in.layerOf(req.from));
     presence.last.push_back(in.layerOf(req.to));
   }
-  for (int a = 0; a < A; ++a) {
-    rel(*this, position(a, 0), IRT_EQ, in.agents[static_cast<std::size_t>(a)].start);
+  for (int a = 0; a < in.agentCount(); ++a) {
+    rel(*this, position(a, 0), IRT_EQ, in.agent(a).start);
     BoolVarArgs x;
-    IntVarArgs p;
-    for (int r = 0; r < R; ++r) x << assigned(r, a);
-    for (int k = 0; k < K; ++k) p << position(a, k);
-    propagators::routePresence(*this, x, p, presence);
+    for (int r = 0; r < in.requirementCount(); ++r) x << assigned(r, a);
+    propagators::routePresence(*this, x, route(a), presence);
   }
-  // Capacity dimensions: 0 transport units; then per-class limits; then docking (connectivity).
+}
+
+// Transport: per leg between consecutive layers, the carried demand fits the carriers' capacity
+// (dimension 0: transport units; then one per transport-limit class).
+void MissionModel::postTransport() {
+  const auto& in = *instance_;
   propagators::TransportData transport;
-  transport.locations = L;
-  {
+  transport.locations = in.locationCount();
+  auto dimension = [&](auto demandOf, auto capacityOf) {
     std::vector<int> dem, cap;
-    for (const auto& ag : in.agents) {
-      const auto& ty = in.types[static_cast<std::size_t>(ag.type)];
-      dem.push_back(ty.mobile ? 0 : std::max(1, ty.demand));
-      cap.push_back(ty.mobile ? std::max(0, ty.capacity) : 0);
+    for (int a = 0; a < in.agentCount(); ++a) {
+      const auto& ty = in.typeOf(a);
+      dem.push_back(ty.mobile ? 0 : demandOf(ty));
+      cap.push_back(ty.mobile ? capacityOf(ty) : 0);
     }
-    transport.demand.push_back(dem);
-    transport.capacity.push_back(cap);
-    for (std::size_t d = 0; d < in.limitClasses.size(); ++d) {
-      std::vector<int> dm, cp;
-      for (const auto& ag : in.agents) {
-        const auto& ty = in.types[static_cast<std::size_t>(ag.type)];
-        dm.push_back(!ty.mobile && d < ty.limitMember.size() ? ty.limitMember[d] : 0);
-        cp.push_back(ty.mobile && d < ty.limitCapacity.size() ? ty.limitCapacity[d] : 0);
-      }
-      transport.demand.push_back(dm);
-      transport.capacity.push_back(cp);
+    transport.demand.push_back(std::move(dem));
+    transport.capacity.push_back(std::move(cap));
+  };
+  dimension([](const ModelAgentType& ty) { return std::max(1, ty.demand); },
+            [](const ModelAgentType& ty) { return std::max(0, ty.capacity); });
+  for (std::size_t d = 0; d < in.limitClasses.size(); ++d)
+    dimension([d](const ModelAgentType& ty) { return d < ty.limitMember.size() ? ty.limitMember[d] : 0; },
+              [d](const ModelAgentType& ty) { return d < ty.limitCapacity.size() ? ty.limitCapacity[d] : 0; });
+  for (int k = 0; k + 1 < in.layerCount(); ++k) {
+    IntVarArgs from, to;
+    for (int a = 0; a < in.agentCount(); ++a) {
+      from << position(a, k);
+      to << position(a, k + 1);
     }
+    propagators::transportCapacity(*this, from, to, transport);
   }
+}
+
+// Leg timing: a gap lasts at least the reconfiguration time plus the slowest mobile member's
+// travel of every leg made in it (groups read from the positions up to the gap's end).
+void MissionModel::postLegTiming() {
+  const auto& in = *instance_;
+  const int L = in.locationCount();
   propagators::LegTimingData timing;
   timing.locations = L;
-  for (const auto& ag : in.agents) {
-    timing.type.push_back(ag.type);
-    timing.mobile.push_back(in.types[static_cast<std::size_t>(ag.type)].mobile);
+  for (int a = 0; a < in.agentCount(); ++a) {
+    timing.type.push_back(in.agent(a).type);
+    timing.mobile.push_back(in.isMobile(a));
   }
-  for (int t = 0; t < T; ++t) {
+  for (int t = 0; t < in.typeCount(); ++t) {
     std::vector<int> tt(static_cast<std::size_t>(L * L));
-    for (int a = 0; a < L; ++a)
-      for (int b = 0; b < L; ++b) tt[static_cast<std::size_t>(a * L + b)] = in.travelSeconds(t, a, b);
+    for (int from = 0; from < L; ++from)
+      for (int to = 0; to < L; ++to) tt[static_cast<std::size_t>(from * L + to)] = in.travelSeconds(t, from, to);
     timing.travel.push_back(std::move(tt));
   }
   timing.coalitionSeconds = in.options.semantics.rhoCoalitionSeconds();
   timing.agentSeconds = in.options.semantics.rhoAgentSeconds();
   timing.upstreamFormula = in.options.semantics.rho == RhoVariant::Upstream;
-  for (int k = 0; k + 1 < K; ++k) {
-    IntVarArgs from, to, history;
-    for (int a = 0; a < A; ++a) {
-      from << position(a, k);
-      to << position(a, k + 1);
+  for (int k = 0; k + 1 < in.layerCount(); ++k) {
+    IntVarArgs history;
+    for (int a = 0; a < in.agentCount(); ++a)
       for (int j = 0; j <= k + 1; ++j) history << position(a, j);
-    }
-    propagators::transportCapacity(*this, from, to, transport);
     auto data = timing;
     data.layer = k;
     propagators::legTiming(*this, history, gaps_[k], std::move(data));
   }
-  // Immobile agents of a type nothing mobile can carry stay where they are.
-  // Occupancy: requirements active at the same layer at different locations share the pool.
+}
+
+// Occupancy: per layer and type, requirements active at different locations share the pool.
+void MissionModel::postOccupancy() {
+  const auto& in = *instance_;
   const auto perType = in.agentsPerType();
-  for (int k = 0; k < K; ++k) {
-    for (int t = 0; t < T; ++t) {
+  for (int k = 0; k < in.layerCount(); ++k) {
+    for (int t = 0; t < in.typeCount(); ++t) {
       IntVarArgs perLocation;
-      for (int l = 0; l < L; ++l) {
+      for (int l = 0; l < in.locationCount(); ++l) {
         IntVarArgs here;
-        for (int r = 0; r < R; ++r) {
-          const auto& req = in.requirements[static_cast<std::size_t>(r)];
-          if (req.location == l && in.layerOf(req.from) <= k && k <= in.layerOf(req.to)) here << count(r, t);
-        }
+        for (int r = 0; r < in.requirementCount(); ++r)
+          if (in.requirement(r).location == l && in.activeAt(r, k)) here << count(r, t);
         if (here.size() == 1) perLocation << here[0];
         else if (here.size() > 1) perLocation << expr(*this, max(here));
       }
       if (perLocation.size() > 1) linear(*this, perLocation, IRT_LQ, perType[static_cast<std::size_t>(t)]);
     }
   }
-  // used[a]: serves a non-start requirement or moves.
-  for (int a = 0; a < A; ++a) {
-    BoolVarArgs reasons;
-    for (int r = 0; r < R; ++r)
-      if (!in.requirements[static_cast<std::size_t>(r)].start) reasons << assigned(r, a);
-    for (int k = 0; k + 1 < K; ++k) reasons << expr(*this, position(a, k) != position(a, k + 1));
-    if (reasons.size() == 0) rel(*this, used_[a], IRT_EQ, 0);
-    else rel(*this, BOT_OR, reasons, used_[a]);
-  }
 }
 
-void MissionModel::postRoutesVisits() {
-  // Prototype for the formulation comparison (docs/model.md): no position variables; for every
-  // agent and every pair of requirements at different locations that it serves, one must end
-  // (plus travel) before the other starts. Mobile agents only; routes are read off the order.
+// Used: an agent takes part (and draws power) iff it serves a non-start requirement or moves.
+void MissionModel::postUsed() {
   const auto& in = *instance_;
-  const int A = nAgents(in), R = nReq(in), K = nLayers(in);
-  for (int a = 0; a < A; ++a) {
-    const auto& ag = in.agents[static_cast<std::size_t>(a)];
-    if (!in.types[static_cast<std::size_t>(ag.type)].mobile)
-      throw std::invalid_argument("MissionModel: the visits formulation handles mobile agents only");
-    for (int k = 0; k < K; ++k) rel(*this, position(a, k), IRT_EQ, ag.start);  // unused by this formulation
-    for (int r = 0; r < R; ++r) {
-      const auto& s = in.requirements[static_cast<std::size_t>(r)];
-      const int fromStart = in.travelSeconds(ag.type, ag.start, s.location);
-      if (s.location != ag.start) rel(*this, assigned(r, a) >> (times_[s.from] >= fromStart));
-      for (int r2 = r + 1; r2 < R; ++r2) {
-        const auto& s2 = in.requirements[static_cast<std::size_t>(r2)];
-        const int t12 = in.travelSeconds(ag.type, s.location, s2.location);
-        const int t21 = in.travelSeconds(ag.type, s2.location, s.location);
-        if (s.location == s2.location) continue;
-        rel(*this, (assigned(r, a) && assigned(r2, a)) >>
-                       ((times_[s.to] + t12 <= times_[s2.from]) || (times_[s2.to] + t21 <= times_[s.from])));
-      }
-    }
+  for (int a = 0; a < in.agentCount(); ++a) {
     BoolVarArgs reasons;
-    for (int r = 0; r < R; ++r)
-      if (!in.requirements[static_cast<std::size_t>(r)].start) reasons << assigned(r, a);
+    for (int r = 0; r < in.requirementCount(); ++r)
+      if (!in.requirement(r).start) reasons << assigned(r, a);
+    for (int k = 0; k + 1 < in.layerCount(); ++k) reasons << expr(*this, position(a, k) != position(a, k + 1));
     if (reasons.size() == 0) rel(*this, used_[a], IRT_EQ, 0);
     else rel(*this, BOT_OR, reasons, used_[a]);
   }
 }
 
+// Model constraints (semantics §2): paper readings per requirement, upstream readings under
+// templ-compat; access constraints count arrivals at the location.
 void MissionModel::postModelConstraints() {
   const auto& in = *instance_;
   const bool compat = in.options.semantics.templCompat;
-  const int A = nAgents(in), K = nLayers(in);
   for (const auto& c : in.constraints) {
     std::vector<int> ofType;
-    for (int a = 0; a < A; ++a)
-      if (in.agents[static_cast<std::size_t>(a)].type == c.type) ofType.push_back(a);
+    for (int a = 0; a < in.agentCount(); ++a)
+      if (in.agent(a).type == c.type) ofType.push_back(a);
     using Kind = ModelCardinalityConstraint::Kind;
-    auto inAny = [&](int a) {
+    auto column = [&](int a) {
       BoolVarArgs b;
       for (int r : c.requirements) b << assigned(r, a);
-      return expr(*this, sum(b) >= 1);
-    };
-    auto inAll = [&](int a) {
-      BoolVarArgs b;
-      for (int r : c.requirements) b << assigned(r, a);
-      return expr(*this, sum(b) == static_cast<int>(c.requirements.size()));
+      return b;
     };
     switch (c.kind) {
       case Kind::MinCard:
@@ -330,7 +299,7 @@ void MissionModel::postModelConstraints() {
         const IntRelType irt = c.kind == Kind::MinCard ? IRT_GQ : IRT_LQ;
         if (compat) {
           BoolVarArgs any;
-          for (int a : ofType) any << inAny(a);
+          for (int a : ofType) any << expr(*this, sum(column(a)) >= 1);
           linear(*this, any, irt, c.value);
         } else {
           for (int r : c.requirements) rel(*this, count(r, c.type), irt, c.value);
@@ -338,11 +307,7 @@ void MissionModel::postModelConstraints() {
         break;
       }
       case Kind::AllDistinct:
-        for (int a : ofType) {
-          BoolVarArgs b;
-          for (int r : c.requirements) b << assigned(r, a);
-          linear(*this, b, IRT_LQ, 1);
-        }
+        for (int a : ofType) linear(*this, column(a), IRT_LQ, 1);
         break;
       case Kind::MinDistinct:
       case Kind::MaxDistinct: {
@@ -363,7 +328,7 @@ void MissionModel::postModelConstraints() {
       case Kind::MinEqual:
       case Kind::MaxEqual: {
         BoolVarArgs all;
-        for (int a : ofType) all << inAll(a);
+        for (int a : ofType) all << expr(*this, sum(column(a)) == static_cast<int>(c.requirements.size()));
         linear(*this, all, c.kind == Kind::MinEqual ? IRT_GQ : IRT_LQ, c.value);
         break;
       }
@@ -374,10 +339,9 @@ void MissionModel::postModelConstraints() {
         break;
       case Kind::MinAccess:
       case Kind::MaxAccess: {
-        if (in.options.formulation == RouteFormulation::Visits) break;
         BoolVarArgs arrivals;
         for (int a : ofType)
-          for (int k = 0; k + 1 < K; ++k)
+          for (int k = 0; k + 1 < in.layerCount(); ++k)
             arrivals << expr(*this, position(a, k) != c.location && position(a, k + 1) == c.location);
         linear(*this, arrivals, c.kind == Kind::MinAccess ? IRT_GQ : IRT_LQ, c.value);
         break;
@@ -386,22 +350,20 @@ void MissionModel::postModelConstraints() {
   }
 }
 
+// Symmetry: agents of one type with one start are interchangeable; keep the lexicographically
+// largest (assignment column, then route) first. Valid because no constraint names an agent.
 void MissionModel::postSymmetryBreaking() {
-  // Agents of one type with one start are interchangeable: keep the lexicographically largest
-  // (assignment column, then route) first. Valid because no constraint names an agent.
   const auto& in = *instance_;
-  const int A = nAgents(in), R = nReq(in), K = nLayers(in);
   auto signature = [&](int a) {
     IntVarArgs s;
-    for (int r = 0; r < R; ++r) s << channel(*this, assigned(r, a));
-    if (in.options.formulation == RouteFormulation::Layered)
-      for (int k = 1; k < K; ++k) s << position(a, k);
+    for (int r = 0; r < in.requirementCount(); ++r) s << channel(*this, assigned(r, a));
+    for (int k = 1; k < in.layerCount(); ++k) s << position(a, k);
     return s;
   };
-  for (int a = 0; a < A; ++a) {
-    for (int b = a + 1; b < A; ++b) {
-      const auto& x = in.agents[static_cast<std::size_t>(a)];
-      const auto& y = in.agents[static_cast<std::size_t>(b)];
+  for (int a = 0; a < in.agentCount(); ++a) {
+    for (int b = a + 1; b < in.agentCount(); ++b) {
+      const auto& x = in.agent(a);
+      const auto& y = in.agent(b);
       if (x.type != y.type || x.start != y.start) continue;
       rel(*this, signature(a), IRT_GQ, signature(b));
       break;  // chain to the next interchangeable agent only
@@ -409,18 +371,17 @@ void MissionModel::postSymmetryBreaking() {
   }
 }
 
-void MissionModel::postCost() {
+// Reliability and SAF: reliability per requirement over its duration; SAF is the least over the
+// satisfied non-start requirements. Returns the duration variables (te - ts per requirement).
+IntVarArgs MissionModel::postReliabilityAndSafety() {
   const auto& in = *instance_;
-  const auto& sem = in.options.semantics;
-  const int R = nReq(in), A = nAgents(in), T = nTypes(in);
   const int K = in.options.safetyResolution;
-  // Reliability per requirement and SAF over the satisfied ones.
   IntVarArgs safIn;
-  IntVarArgs durations;  // per requirement, for the layer-distance bound (cost_bounds)
-  for (int r = 0; r < R; ++r) {
-    const auto& req = in.requirements[static_cast<std::size_t>(r)];
+  IntVarArgs durations;
+  for (int r = 0; r < in.requirementCount(); ++r) {
+    const auto& req = in.requirement(r);
     IntVarArgs cnt;
-    for (int t = 0; t < T; ++t) cnt << count(r, t);
+    for (int t = 0; t < in.typeCount(); ++t) cnt << count(r, t);
     // Duration = the gaps between its layers (so it sees the legs made inside the requirement).
     IntVarArgs inside;
     for (int k = in.layerOf(req.from); k < in.layerOf(req.to); ++k) inside << gaps_[k];
@@ -429,7 +390,8 @@ void MissionModel::postCost() {
     // Without it the safety bound of every open requirement was R over 0 s, so BAB could not
     // prune a subtree whose routes were fixed and enumerated the times second by second
     // (relay-three-sites: 1.6 M nodes in 5 s without a proof).
-    IntVar dur(*this, std::min(requirementMinSeconds(sem), std::max(0, in.horizonMax)), std::max(0, in.horizonMax));
+    const int hmax = std::max(0, in.horizonMax);
+    IntVar dur(*this, std::min(requirementMinSeconds(in.options.semantics), hmax), hmax);
     if (inside.size() > 0) linear(*this, inside, IRT_EQ, dur);
     durations << dur;
     rel(*this, dur == times_[req.to] - times_[req.from]);
@@ -442,27 +404,29 @@ void MissionModel::postCost() {
   safety_ = IntVar(*this, 0, K);
   if (safIn.size() > 0) min(*this, safIn, safety_);
   else rel(*this, safety_, IRT_EQ, K);
-  satCount_ = IntVar(*this, 0, std::max(0, R));
-  linear(*this, satisfied_, IRT_EQ, satCount_);
-  // Energy.
+  return durations;
+}
+
+// Energy: E = P_used * H, scaled to the cost's integer units; `powerFloor` (cost_bounds) bounds
+// the power of the used agents from below before they are committed.
+void MissionModel::postEnergy(IntVar powerFloor) {
+  const auto& in = *instance_;
+  const auto& sem = in.options.semantics;
   std::vector<double> watts;
-  IntArgs wattsInt;
-  for (int a = 0; a < A; ++a) {
-    const double w = in.types[static_cast<std::size_t>(in.agents[static_cast<std::size_t>(a)].type)].powerWatts;
-    watts.push_back(std::max(0.0, w));
-    wattsInt << static_cast<int>(std::lround(std::max(0.0, w)));
-  }
-  power_ = IntVar(*this, 0, Int::Limits::max);
-  linear(*this, wattsInt, used_, IRT_EQ, power_);
-  const double res = in.options.costResolution;
-  const double scale = std::abs(sem.alpha) * res / (3.6e6 * std::max(1e-12, in.eMaxKwh));
+  for (int a = 0; a < in.agentCount(); ++a) watts.push_back(std::max(0.0, in.typeOf(a).powerWatts));
+  const double scale = std::abs(sem.alpha) * in.options.costResolution / (3.6e6 * std::max(1e-12, in.eMaxKwh));
   energyTerm_ = IntVar(*this, 0, Int::Limits::max);
-  // Horizon and power lower bounds (cp/model/cost_bounds.hpp) make the energy term bite early.
-  IntVar powerFloor = postCostBounds(*this, durations);
   propagators::energyBound(*this, used_, horizon_, energyTerm_, watts, scale, powerFloor);
-  // cost = sign(alpha) * e + sum_r bcoef * sat_r + ecoef * SAF  (units of 1/costResolution)
+}
+
+// Cost = sign(alpha) * energy term + sum_r bcoef * sat_r + ecoef * SAF (units of 1/costResolution).
+void MissionModel::postCost() {
+  const auto& in = *instance_;
+  const auto& sem = in.options.semantics;
+  const int R = in.requirementCount();
+  const double res = in.options.costResolution;
   const int bcoef = R > 0 ? static_cast<int>(std::lround(sem.beta * res / R)) : 0;
-  const int ecoef = static_cast<int>(std::lround(sem.epsilon * res / K));
+  const int ecoef = static_cast<int>(std::lround(sem.epsilon * res / in.options.safetyResolution));
   IntArgs coef;
   IntVarArgs vars;
   coef << (sem.alpha >= 0 ? 1 : -1);
@@ -481,32 +445,35 @@ double MissionModel::realCost() const {
   return static_cast<double>(cost_.val()) / instance_->options.costResolution;
 }
 
-namespace {
-/// Positions, branched layer by layer (index i = layer * agents + agent): stay where the agent
-/// was at the previous layer if possible, else the smallest location.
-int stayValue(const Space& home, IntVar x, int i) {
-  const auto& m = static_cast<const MissionModel&>(home);
-  const int A = static_cast<int>(m.instance().agents.size());
-  const int a = i % A, k = i / A;
-  if (k > 0) {
-    IntVar prev = m.position(a, k - 1);
-    if (prev.assigned() && x.in(prev.val())) return prev.val();
-  }
-  return x.min();
+IntVar MissionModel::layerTime(int k) const { return times_[instance_->layerOrder[static_cast<std::size_t>(k)]]; }
+
+IntVarArgs MissionModel::route(int a) const {
+  IntVarArgs p;
+  for (int k = 0; k < instance_->layerCount(); ++k) p << position(a, k);
+  return p;
 }
-}  // namespace
+
+IntVarArgs MissionModel::positionsLayerMajor() const {
+  IntVarArgs v;
+  for (int k = 0; k < instance_->layerCount(); ++k)
+    for (int a = 0; a < instance_->agentCount(); ++a) v << position(a, k);
+  return v;
+}
+
+int MissionModel::layerMajorStayValue(const Space& home, IntVar x, int i) {
+  const auto& m = static_cast<const MissionModel&>(home);
+  const int agents = m.instance().agentCount();
+  const int a = i % agents, k = i / agents;
+  const IntVar prev = k > 0 ? m.position(a, k - 1) : IntVar();
+  return stayElseNearest(Int::IntView(x), k > 0 && prev.assigned() ? prev.val() : -1, nullptr, 0);
+}
 
 void MissionModel::branchDefault() {
-  const auto& in = *instance_;
-  const int A = nAgents(in), K = nLayers(in);
   branch(*this, satisfied_, BOOL_VAR_NONE(), BOOL_VAL_MAX());
   branch(*this, composition_, INT_VAR_NONE(), INT_VAL_MIN());
   branch(*this, assignment_, BOOL_VAR_NONE(), BOOL_VAL_MAX());
   // Routes layer by layer, so leg timing and capacity see whole gaps early.
-  IntVarArgs layerMajor;
-  for (int k = 0; k < K; ++k)
-    for (int a = 0; a < A; ++a) layerMajor << position(a, k);
-  branch(*this, layerMajor, INT_VAR_NONE(), INT_VAL(&stayValue));
+  branch(*this, positionsLayerMajor(), INT_VAR_NONE(), INT_VAL(&layerMajorStayValue));
   branch(*this, times_, INT_VAR_NONE(), INT_VAL_MIN());
 }
 

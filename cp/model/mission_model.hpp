@@ -28,7 +28,7 @@ namespace redplan::cp {
 /// The Gecode model. Minimises cost() (an integer: the real cost times options.costResolution).
 class MissionModel : public Gecode::IntMinimizeSpace {
  public:
-  /// Post the model of `instance` (its options select formulation and ψ).
+  /// Post the model of `instance` (its options select ψ, the checks and the bounds).
   explicit MissionModel(std::shared_ptr<const ModelInstance> instance);
   /// Clone (Gecode copy constructor: updates variables, shares the instance).
   MissionModel(MissionModel& other);
@@ -38,7 +38,6 @@ class MissionModel : public Gecode::IntMinimizeSpace {
 
   /// The instance the model was built from.
   [[nodiscard]] const ModelInstance& instance() const { return *instance_; }
-  [[nodiscard]] const std::shared_ptr<const ModelInstance>& instancePtr() const { return instance_; }
 
   /// tau per timepoint [s] (index = timepoint index).
   [[nodiscard]] const Gecode::IntVarArray& times() const { return times_; }
@@ -49,37 +48,30 @@ class MissionModel : public Gecode::IntMinimizeSpace {
   /// Chosen composition (type counts) per requirement: row-major requirements x types.
   [[nodiscard]] const Gecode::IntVarArray& composition() const { return composition_; }
   [[nodiscard]] Gecode::IntVar composition(int r, int t) const;
-  /// Number of assigned agents per requirement and type: row-major requirements x types.
-  [[nodiscard]] const Gecode::IntVarArray& counts() const { return counts_; }
+  /// Number of agents of type t assigned to requirement r.
   [[nodiscard]] Gecode::IntVar count(int r, int t) const;
   /// Agent a serves requirement r: row-major requirements x agents.
   [[nodiscard]] const Gecode::BoolVarArray& assignment() const { return assignment_; }
   [[nodiscard]] Gecode::BoolVar assigned(int r, int a) const;
-  /// Location of each agent at each layer: row-major agents x layers (Layered formulation).
+  /// Location of each agent at each layer: row-major agents x layers.
   [[nodiscard]] const Gecode::IntVarArray& positions() const { return positions_; }
   [[nodiscard]] Gecode::IntVar position(int a, int layer) const;
+  /// The positions of agent a, layer by layer.
+  [[nodiscard]] Gecode::IntVarArgs route(int a) const;
+  /// All positions layer by layer (index = layer * agents + agent).
+  [[nodiscard]] Gecode::IntVarArgs positionsLayerMajor() const;
+  /// tau of layer k.
+  [[nodiscard]] Gecode::IntVar layerTime(int k) const;
   /// Requirement satisfied (fixed to 1 without allow-partial).
   [[nodiscard]] const Gecode::BoolVarArray& satisfied() const { return satisfied_; }
   /// Agent takes part in the plan (serves a non-start requirement or moves).
   [[nodiscard]] const Gecode::BoolVarArray& used() const { return used_; }
-  /// floor(R(A_s) * safetyResolution) per requirement.
-  [[nodiscard]] const Gecode::IntVarArray& reliability() const { return reliability_; }
-  /// Number of satisfied requirements.
-  [[nodiscard]] Gecode::IntVar satCount() const { return satCount_; }
-  /// SAF scaled by safetyResolution.
-  [[nodiscard]] Gecode::IntVar safety() const { return safety_; }
-  /// Sum of nominal power of the used agents [W, rounded].
-  [[nodiscard]] Gecode::IntVar power() const { return power_; }
-  /// alpha * E/E_max scaled by costResolution.
-  [[nodiscard]] Gecode::IntVar energyTerm() const { return energyTerm_; }
-
-  /// Variables grouped for branchers: all mobile positions, then all immobile ones.
-  [[nodiscard]] Gecode::IntVarArgs mobilePositions() const;
-  [[nodiscard]] Gecode::IntVarArgs immobilePositions() const;
-
   /// A simple complete default branching in the order above (tests and first plans; search/
   /// provides the tuned strategies).
   void branchDefault();
+  /// Value of a position in positionsLayerMajor() order (a Gecode INT_VAL function): stay where
+  /// the agent was at the previous layer, else the smallest location (cp/model/position_value.hpp).
+  static int layerMajorStayValue(const Gecode::Space& home, Gecode::IntVar x, int i);
 
   /// The transport flow check's shared pieces (data, nogood store, counters); data is null when
   /// the check is off or there is nothing to carry (docs/model.md "Transport flow in the search").
@@ -93,14 +85,21 @@ class MissionModel : public Gecode::IntMinimizeSpace {
   [[nodiscard]] double realCost() const;
 
  private:
+  // One post function per constraint family of docs/model.md, in the constructor's order.
   void postTime();
   void postCompositions();
-  void postRoutesLayered();
-  void postRoutesVisits();
+  void postPresence();
+  void postTransport();
+  void postLegTiming();
+  void postOccupancy();
+  void postUsed();
+  void postTransportFlow();  // cp/model/transport_flow_model.cpp
   void postModelConstraints();
   void postSymmetryBreaking();
+  Gecode::IntVarArgs postReliabilityAndSafety();  // returns the duration variables
+  void postAgentSequencing(const Gecode::IntVarArgs& durations);  // cp/model/agent_sequencing.cpp
+  void postEnergy(Gecode::IntVar powerFloor);
   void postCost();
-  void postTransportFlow();  // cp/model/transport_flow_model.cpp
 
   std::shared_ptr<const ModelInstance> instance_;
   Gecode::IntVarArray times_;
@@ -112,11 +111,9 @@ class MissionModel : public Gecode::IntMinimizeSpace {
   Gecode::IntVarArray positions_;
   Gecode::BoolVarArray satisfied_;
   Gecode::BoolVarArray used_;
-  Gecode::IntVarArray reliability_;
-  Gecode::IntVar satCount_;
-  Gecode::IntVar safety_;
-  Gecode::IntVar power_;
-  Gecode::IntVar energyTerm_;
+  Gecode::IntVarArray reliability_;  // floor(R(A_r) * safetyResolution) per requirement
+  Gecode::IntVar safety_;            // SAF scaled by safetyResolution
+  Gecode::IntVar energyTerm_;        // |alpha| * E/E_max scaled by costResolution
   Gecode::IntVar cost_;
   propagators::FlowFeasibility::Shared transportFlow_;  // shared by every clone
 };

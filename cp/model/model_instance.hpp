@@ -118,6 +118,24 @@ struct ModelInstance {
 
   /// Layer of a timepoint (inverse of layerOrder).
   [[nodiscard]] int layerOf(int timepoint) const;
+
+  /// Sizes as the int indices the Gecode model uses.
+  [[nodiscard]] int requirementCount() const { return static_cast<int>(requirements.size()); }
+  [[nodiscard]] int agentCount() const { return static_cast<int>(agents.size()); }
+  [[nodiscard]] int typeCount() const { return static_cast<int>(types.size()); }
+  [[nodiscard]] int layerCount() const { return static_cast<int>(layerOrder.size()); }
+  [[nodiscard]] int locationCount() const { return static_cast<int>(locations.size()); }
+  /// Requirement r, agent a (int indices).
+  [[nodiscard]] const ModelRequirement& requirement(int r) const { return requirements[static_cast<std::size_t>(r)]; }
+  [[nodiscard]] const ModelAgent& agent(int a) const { return agents[static_cast<std::size_t>(a)]; }
+  /// The type of agent a.
+  [[nodiscard]] const ModelAgentType& typeOf(int a) const { return types[static_cast<std::size_t>(agent(a).type)]; }
+  /// Agent a moves on its own.
+  [[nodiscard]] bool isMobile(int a) const { return typeOf(a).mobile; }
+  /// Requirement r is active at layer k: layerOf(from) <= k <= layerOf(to).
+  [[nodiscard]] bool activeAt(int r, int k) const {
+    return layerOf(requirement(r).from) <= k && k <= layerOf(requirement(r).to);
+  }
   /// Travel time [s] of agent type t from a to b on its own, rounded up; 0 if a == b;
   /// a large value if t is immobile.
   [[nodiscard]] int travelSeconds(int type, int a, int b) const;

@@ -7,35 +7,24 @@
 
 #include "cp/plan/semantic_options.hpp"
 #include "flow/multi_commodity_flow.hpp"
+#include "propagators/flow_check_mode.hpp"
 
 namespace redplan::cp {
 
-/// Which route/time formulation the model posts (docs/model.md, "Formulations").
-enum class RouteFormulation {
-  Layered,  ///< one position variable per agent and timepoint layer (default, measured better)
-  Visits,   ///< pairwise visit ordering with integer times (prototype, mobile-only, for comparison)
-};
-
 /// When the model checks that the immobile agents can be carried as a multi-commodity flow
 /// (propagators/flow_feasibility.hpp, docs/model.md "Transport flow in the search").
-enum class FlowCheck {
-  Off,     ///< only the per-leg aggregate capacity propagator
-  Leaves,  ///< exact flow once the mobile routes and the immobile assignments are fixed
-  Lp,      ///< Leaves, plus the LP relaxation at every node before that
-};
+using FlowCheck = propagators::FlowCheckMode;
 
 /// Model options. A plain aggregate: the options table of search/ points into it.
 struct ModelOptions {
   SemanticOptions semantics;     ///< validity and scoring (weights, allow-partial, templ-compat, E_max, ...)
   int psiMobile = 0;             ///< ψ_m: per requirement, at most this many mobile agents beyond the chosen minimal composition
   int psiImmobile = 0;           ///< ψ_¬m: same for immobile agents
-  RouteFormulation formulation = RouteFormulation::Layered;  ///< see docs/model.md
   bool symmetryBreaking = true;  ///< lex-order interchangeable agents (same type, same start)
   bool agentSequencing = true;   ///< travel between two requirements one agent serves bounds their times
   int horizonMaxSeconds = 0;     ///< upper bound on every timepoint [s]; 0: derived (docs/model.md)
   int safetyResolution = 100000; ///< SAF is an integer in [0, safetyResolution]
   int costResolution = 1000000;  ///< cost units per unit of the real-valued cost (docs/model.md)
-  bool layerOrderFromTimes = false;  ///< reserved: search the timepoint order (not implemented: order fixed)
   /// Refuse to post a model whose estimate (cp/model/model_size.hpp) exceeds this; 0 = no limit.
   long long maxModelSize = 2000000;
   FlowCheck flowCheck = FlowCheck::Leaves;  ///< transport flow check (docs/model.md)

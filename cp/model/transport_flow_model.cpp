@@ -12,23 +12,15 @@ namespace redplan::cp {
 
 using namespace Gecode;
 
-namespace {
-bool isMobile(const ModelInstance& in, std::size_t a) {
-  return in.types[static_cast<std::size_t>(in.agents[a].type)].mobile;
-}
-}  // namespace
-
 void MissionModel::transportFlowVars(IntVarArgs& mobile, IntVarArgs& immobile, BoolVarArgs& bools) const {
   const auto& in = *instance_;
-  const int K = static_cast<int>(in.layerOrder.size());
   mobile = IntVarArgs();
   immobile = IntVarArgs();
   bools = BoolVarArgs();
-  for (std::size_t a = 0; a < in.agents.size(); ++a)
-    for (int k = 0; k < K; ++k) (isMobile(in, a) ? mobile : immobile) << position(static_cast<int>(a), k);
-  for (std::size_t r = 0; r < in.requirements.size(); ++r)
-    for (std::size_t a = 0; a < in.agents.size(); ++a)
-      if (!isMobile(in, a)) bools << assigned(static_cast<int>(r), static_cast<int>(a));
+  for (int a = 0; a < in.agentCount(); ++a) (in.isMobile(a) ? mobile : immobile) << route(a);
+  for (int r = 0; r < in.requirementCount(); ++r)
+    for (int a = 0; a < in.agentCount(); ++a)
+      if (!in.isMobile(a)) bools << assigned(r, a);
 }
 
 void MissionModel::postTransportFlow() {
@@ -70,8 +62,7 @@ void MissionModel::postTransportFlow() {
       data->boolLast.push_back(in.layerOf(req.to));
     }
   transportFlow_.data = data;
-  transportFlow_.mode = in.options.flowCheck == FlowCheck::Lp ? propagators::FlowCheckMode::Lp
-                                                               : propagators::FlowCheckMode::Leaves;
+  transportFlow_.mode = in.options.flowCheck;
   transportFlow_.stats = std::make_shared<propagators::FlowCheckStats>();
   transportFlow_.cache = std::make_shared<propagators::FlowAnswerCache>();
   if (in.options.flowNogoods) transportFlow_.nogoods = std::make_shared<propagators::NogoodStore>();

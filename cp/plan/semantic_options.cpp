@@ -14,19 +14,9 @@ SemanticOptions SemanticOptions::upstreamCompatible() {
   return o;
 }
 
-std::string_view toString(RhoVariant v) { return v == RhoVariant::Paper ? "paper" : "upstream"; }
-std::string_view toString(LegPolicy p) {
-  return p == LegPolicy::Free ? "free" : "one-per-timepoint-slot";
-}
-std::optional<RhoVariant> parseRhoVariant(std::string_view s) {
-  if (s == "paper") return RhoVariant::Paper;
-  if (s == "upstream") return RhoVariant::Upstream;
-  return std::nullopt;
-}
-std::optional<LegPolicy> parseLegPolicy(std::string_view s) {
-  if (s == "free") return LegPolicy::Free;
-  if (s == "one-per-timepoint-slot") return LegPolicy::OnePerTimepointSlot;
-  return std::nullopt;
-}
+std::string_view toString(RhoVariant v) { return nameOf(kRhoVariantNames, v); }
+std::string_view toString(LegPolicy p) { return nameOf(kLegPolicyNames, p); }
+std::optional<RhoVariant> parseRhoVariant(std::string_view s) { return valueOf(kRhoVariantNames, s); }
+std::optional<LegPolicy> parseLegPolicy(std::string_view s) { return valueOf(kLegPolicyNames, s); }
 
 }  // namespace redplan::cp

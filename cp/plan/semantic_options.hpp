@@ -6,10 +6,12 @@
 // re-checks a plan under the options stored in it unless the command line overrides them.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
 
+#include "common/enum_names.hpp"
 #include "cp/mission/mission_spec.hpp"  // DistanceMetric (shared with the mission)
 
 namespace redplan::cp {
@@ -48,7 +50,12 @@ struct SemanticOptions {
   static SemanticOptions upstreamCompatible();
 };
 
-/// Stable names used on the command line and in plan files.
+/// Stable names used on the command line and in plan files (the only place they are written).
+inline constexpr std::array<EnumName<RhoVariant>, 2> kRhoVariantNames{{{RhoVariant::Paper, "paper"},
+                                                                       {RhoVariant::Upstream, "upstream"}}};
+inline constexpr std::array<EnumName<LegPolicy>, 2> kLegPolicyNames{
+    {{LegPolicy::Free, "free"}, {LegPolicy::OnePerTimepointSlot, "one-per-timepoint-slot"}}};
+
 std::string_view toString(RhoVariant v);
 std::string_view toString(LegPolicy p);
 /// Parse the names above ("paper"|"upstream", "free"|"one-per-timepoint-slot"); nullopt on an

@@ -5,33 +5,29 @@
 #include "search/branchers/flow_route_brancher.hpp"
 
 #include <chrono>
-#include <limits>
 
+#include "cp/model/position_value.hpp"
 #include "search/branchers/position_choice.hpp"
 
 namespace redplan::search {
 namespace {
 
-using Gecode::ExecStatus;
 using Gecode::Int::BoolView;
 using Gecode::Int::IntView;
 
-class FlowRouteBrancher : public Gecode::Brancher {
+class FlowRouteBrancher : public PositionBrancher {
  public:
-  using PosVal = PositionChoice;
-
   FlowRouteBrancher(Gecode::Home home, Gecode::ViewArray<IntView>& mobile, Gecode::ViewArray<IntView>& immobile,
                     Gecode::ViewArray<BoolView>& bools, propagators::FlowFeasibility::Shared shared,
                     std::shared_ptr<const std::vector<int>> distance)
-      : Gecode::Brancher(home), mobile_(mobile), immobile_(immobile), bools_(bools), shared_(std::move(shared)),
+      : PositionBrancher(home, immobile, shared.data->layers), mobile_(mobile), bools_(bools), shared_(std::move(shared)),
         distance_(std::move(distance)) {
     home.notice(*this, Gecode::AP_DISPOSE);
   }
 
   FlowRouteBrancher(Gecode::Space& home, FlowRouteBrancher& b)
-      : Gecode::Brancher(home, b), shared_(b.shared_), distance_(b.distance_), suggestion_(b.suggestion_) {
+      : PositionBrancher(home, b), shared_(b.shared_), distance_(b.distance_), suggestion_(b.suggestion_) {
     mobile_.update(home, b.mobile_);
-    immobile_.update(home, b.immobile_);
     bools_.update(home, b.bools_);
   }
 
@@ -42,64 +38,38 @@ class FlowRouteBrancher : public Gecode::Brancher {
     shared_.~Shared();
     distance_.~shared_ptr();
     suggestion_.~shared_ptr();
-    (void)Gecode::Brancher::dispose(home);
+    (void)PositionBrancher::dispose(home);
     return sizeof(*this);
   }
 
-  bool status(const Gecode::Space&) const override { return nextIndex() >= 0; }
-
-  const Gecode::Choice* choice(Gecode::Space&) override {
-    const int i = nextIndex();
+ protected:
+  /// Where the flow routes the payload, else stay / nearest.
+  int value(int i) override {
     refreshSuggestion();
-    int v = -1;
     if (suggestion_) {
       const int s = (*suggestion_)[static_cast<std::size_t>(i)];
-      if (s >= 0 && immobile_[i].in(s)) v = s;
+      if (s >= 0 && x_[i].in(s)) return s;
     }
-    if (v < 0) v = fallbackValue(i);
-    return new PosVal(*this, i, v);
+    return cp::stayElseNearest(x_[i], previousLocation(i), distance_->data(), shared_.data->locations);
   }
-
-  const Gecode::Choice* choice(const Gecode::Space&, Gecode::Archive& e) override {
-    int p = 0, v = 0;
-    e >> p >> v;
-    return new PosVal(*this, p, v);
-  }
-
-  ExecStatus commit(Gecode::Space& home, const Gecode::Choice& c, unsigned int a) override {
-    const auto& pv = static_cast<const PosVal&>(c);
-    Gecode::ModEvent me = a == 0 ? immobile_[pv.pos].eq(home, pv.val) : immobile_[pv.pos].nq(home, pv.val);
-    return Gecode::me_failed(me) ? Gecode::ES_FAILED : Gecode::ES_OK;
-  }
-
-  void print(const Gecode::Space&, const Gecode::Choice& c, unsigned int a, std::ostream& o) const override {
-    const auto& pv = static_cast<const PosVal&>(c);
-    const int K = shared_.data->layers;
-    o << "immobile position[" << pv.pos / K << "," << pv.pos % K << "] " << (a == 0 ? "=" : "!=") << " " << pv.val;
-  }
+  const char* label() const override { return "immobile position"; }
 
  private:
-  int nextIndex() const {
-    for (int i = 0; i < immobile_.size(); ++i)
-      if (!immobile_[i].assigned()) return i;
-    return -1;
-  }
-
   /// Keep the cached routes while they fit the domains; else ask the flow (when it is exact).
   void refreshSuggestion() {
     if (suggestion_) {
       bool fits = true;
-      for (int p = 0; p < immobile_.size() && fits; ++p) fits = immobile_[p].in((*suggestion_)[static_cast<std::size_t>(p)]);
+      for (int p = 0; p < x_.size() && fits; ++p) fits = x_[p].in((*suggestion_)[static_cast<std::size_t>(p)]);
       if (fits) return;
       suggestion_.reset();
     }
     const auto& d = *shared_.data;
     // Without integral flows (flow.integral = false) there are no routes to suggest.
     if (!d.flow.integral || !mobile_.assigned() || !bools_.assigned()) return;
-    std::vector<int> mobile(static_cast<std::size_t>(mobile_.size())), immobile(static_cast<std::size_t>(immobile_.size()), -1);
+    std::vector<int> mobile(static_cast<std::size_t>(mobile_.size())), immobile(static_cast<std::size_t>(x_.size()), -1);
     for (int p = 0; p < mobile_.size(); ++p) mobile[static_cast<std::size_t>(p)] = mobile_[p].val();
-    for (int p = 0; p < immobile_.size(); ++p)
-      if (immobile_[p].assigned()) immobile[static_cast<std::size_t>(p)] = immobile_[p].val();
+    for (int p = 0; p < x_.size(); ++p)
+      if (x_[p].assigned()) immobile[static_cast<std::size_t>(p)] = x_[p].val();
     std::vector<int> assigned(static_cast<std::size_t>(bools_.size()));
     for (int j = 0; j < bools_.size(); ++j) assigned[static_cast<std::size_t>(j)] = bools_[j].val();
     bool conflict = false;
@@ -123,28 +93,7 @@ class FlowRouteBrancher : public Gecode::Brancher {
     }
   }
 
-  /// The route brancher's order: stay, else the nearest location, else the smallest value.
-  int fallbackValue(int i) const {
-    const IntView& x = immobile_[i];
-    const int K = shared_.data->layers, L = shared_.data->locations;
-    if (i % K == 0 || !immobile_[i - 1].assigned()) return x.min();
-    const int prev = immobile_[i - 1].val();
-    if (x.in(prev)) return prev;
-    int best = x.min();
-    int bestDist = std::numeric_limits<int>::max();
-    for (Gecode::Int::ViewValues<IntView> v(x); v(); ++v) {
-      const int d = (prev >= 0 && prev < L && v.val() >= 0 && v.val() < L)
-                        ? (*distance_)[static_cast<std::size_t>(prev * L + v.val())]
-                        : std::numeric_limits<int>::max() - 1;
-      if (d < bestDist) {
-        bestDist = d;
-        best = v.val();
-      }
-    }
-    return best;
-  }
-
-  Gecode::ViewArray<IntView> mobile_, immobile_;
+  Gecode::ViewArray<IntView> mobile_;  // the immobile positions are x_
   Gecode::ViewArray<BoolView> bools_;
   propagators::FlowFeasibility::Shared shared_;
   std::shared_ptr<const std::vector<int>> distance_;

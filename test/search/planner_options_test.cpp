@@ -93,6 +93,38 @@ TEST_CASE("planner options: TOML errors carry the line and name the option") {
   CHECK(syntax.items().front().pos.line == 1);
 }
 
+TEST_CASE("planner options: every choice name sets a distinct value that prints back as that name") {
+  // The names come from one {enumerator, name} table per enum; a name that set the wrong
+  // enumerator, or two names for one value, would print back differently.
+  for (const auto& s : optionTable()) {
+    if (s.kind != OptionKind::Choice) continue;
+    INFO(s.name);
+    REQUIRE(!s.choices.empty());
+    std::set<std::string> printed;
+    for (const auto& name : s.choices) {
+      PlannerOptions o;
+      CHECK(s.set(o, name).empty());
+      CHECK(s.get(o) == name);
+      printed.insert(s.get(o));
+    }
+    CHECK(printed.size() == s.choices.size());
+    PlannerOptions o;
+    CHECK_FALSE(s.set(o, "no-such-choice").empty());
+  }
+}
+
+TEST_CASE("planner options: the flow options set the model's flow options, their one home") {
+  PlannerOptions o;
+  redplan::Diagnostics d;
+  CHECK(applyOption(o, "flow.integral", "false", {}, d));
+  CHECK(applyOption(o, "flow.lp-iteration-limit", "77", {}, d));
+  CHECK_FALSE(o.model.flow.integral);
+  CHECK(o.model.flow.limits.iterationLimit == 77);
+  CHECK(toString(Strategy::RbsGeometric) == "rbs-geometric");
+  CHECK((parseStrategy("rbs-luby") == Strategy::RbsLuby));
+  CHECK_FALSE(parseStrategy("visits").has_value());
+}
+
 TEST_CASE("planner options: command-line style values by name or alias") {
   PlannerOptions o;
   redplan::Diagnostics d;

@@ -110,14 +110,16 @@ TEST_CASE("solve: infeasible tiny missions are proved infeasible") {
 }
 
 TEST_CASE("solve: DFS and a short limit give verified plans reported as feasible") {
-  // DFS stops at its first plan on a mission bab proves at once; RBS gets 2 s on the paper
-  // mission, which no strategy proves within minutes.
+  // DFS stops at its first plan on a mission bab proves at once; RBS gets 5000 nodes on the paper
+  // mission, which no strategy proves within minutes (a node limit, not a time limit: the same
+  // run on a loaded machine; 2 s found no plan there).
   for (auto [st, file] : {std::pair{Strategy::Dfs, std::string("tiny/relay-three-sites.xml")},
                           std::pair{Strategy::RbsLuby, std::string("paper/lunar-transterra.xml")}}) {
     INFO(file);
     auto mission = loadBundled(file);
     PlannerOptions o = optionsFor(st);
-    o.search.timeLimitSeconds = 2;
+    o.search.timeLimitSeconds = 0;
+    o.search.nodeLimit = 5000;
     VerifyingObserver obs;
     obs.mission = mission.get();
     auto r = solve(mission, o, &obs);

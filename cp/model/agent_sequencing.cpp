@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// MissionModel::postAgentSequencing (docs/model.md "Cost bounds", agent sequencing): an agent
+// serving r1 and then r2 (at another location, r2 starting at or after r1's last layer) travels
+// between them, so tau(r2.from) - tau(r1.to) >= its shortest travel l1 -> l2. Once assignments are
+// fixed this bounds the horizon before any route is branched; the per-gap leg timing only sees
+// travel between consecutive fixed positions. The same facts bound the durations that contain them
+// (propagators/layer_distance.hpp), which the reliability bound reads.
+#include <gecode/minimodel.hh>
+
+#include <algorithm>
+
+#include "cp/model/cost_bounds.hpp"
+#include "cp/model/mission_model.hpp"
+#include "propagators/layer_distance.hpp"
+
+namespace redplan::cp {
+
+using namespace Gecode;
+
+void MissionModel::postAgentSequencing(const IntVarArgs& durations) {
+  const auto& in = *instance_;
+  const int R = in.requirementCount(), L = in.locationCount();
+  const int cap = std::max(0, in.horizonMax) + 1;  // "unreachable" clipped: times >= cap fails
+  const auto closure = travelClosureSeconds(in);
+  propagators::LayerDistanceData facts;
+  BoolVarArgs factBools;
+  for (int a = 0; a < in.agentCount(); ++a) {
+    const auto& d = closure[static_cast<std::size_t>(in.agent(a).type)];
+    for (int r1 = 0; r1 < R; ++r1)
+      for (int r2 = 0; r2 < R; ++r2) {
+        const auto& q1 = in.requirement(r1);
+        const auto& q2 = in.requirement(r2);
+        if (r1 == r2 || q1.location == q2.location || in.layerOf(q1.to) > in.layerOf(q2.from)) continue;
+        const int travel = std::min(cap, d[static_cast<std::size_t>(q1.location * L + q2.location)]);
+        if (travel <= 0) continue;
+        BoolVar both = expr(*this, assigned(r1, a) && assigned(r2, a));
+        linear(*this, IntArgs({1, -1}), IntVarArgs({times_[q2.from], times_[q1.to]}), IRT_GQ, travel,
+               Reify(both, RM_IMP));
+        facts.facts.push_back({in.layerOf(q1.to), in.layerOf(q2.from), travel});
+        factBools << both;
+      }
+  }
+  if (factBools.size() > 0 && durations.size() == R) {
+    for (const auto& q : in.requirements) facts.intervals.emplace_back(in.layerOf(q.from), in.layerOf(q.to));
+    propagators::layerDistance(*this, gaps_, factBools, durations, std::move(facts));
+  }
+}
+
+}  // namespace redplan::cp
