@@ -396,6 +396,15 @@ SpecResult parseMissionSpec(std::string_view text, const std::string& fileName) 
 }
 
 SpecResult readMissionSpec(const std::filesystem::path& file) {
+  // A directory opens as an empty stream on Linux, which the XML parser would report as a syntax
+  // error ("No document element found"); say what it is instead.
+  if (std::error_code ec; std::filesystem::is_directory(file, ec)) {
+    SpecResult r;
+    r.diagnostics.error({file.string(), 0, 0},
+                        fmt::format("'{}' is a directory, not a mission file (give the path of a mission XML file)",
+                                    file.string()));
+    return r;
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) {
     SpecResult r;
