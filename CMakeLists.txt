@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # redplan — planner for reconfigurable multi-robot missions.
 # One static library per folder; the link graph is the dependency graph (docs/architecture.md):
-#   common -> orgmodel -> cp/mission -> cp/temporal -> cp/plan -> flow -> propagators -> cp/model -> search -> app
+#   common -> orgmodel -> cp/mission -> cp/temporal -> cp/plan -> cp/generator -> flow -> propagators -> cp/model -> search -> sim -> api -> app
+# (sim/, the failure simulation, sits after search/ because it re-plans with search::solve)
 cmake_minimum_required(VERSION 3.25)
 project(redplan VERSION 0.1.0 LANGUAGES CXX)
 add_compile_definitions(REDPLAN_VERSION="${PROJECT_VERSION}")
@@ -32,6 +33,8 @@ redplan_library(redplan_temporal    cp/temporal  DEPS redplan_mission
   PRIVATE_DEPS fmt::fmt)
 redplan_library(redplan_plan        cp/plan      DEPS redplan_temporal
   PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt pugixml::pugixml)
+redplan_library(redplan_generator   cp/generator DEPS redplan_plan
+  PRIVATE_DEPS fmt::fmt)
 redplan_library(redplan_flow        flow         DEPS redplan_common
   PRIVATE_DEPS glpk::glpk fmt::fmt)
 redplan_library(redplan_propagators propagators  DEPS redplan_flow redplan_temporal gecode::gecode
@@ -40,8 +43,17 @@ redplan_library(redplan_model       cp/model     DEPS redplan_propagators redpla
   PRIVATE_DEPS fmt::fmt)
 redplan_library(redplan_search      search       DEPS redplan_model gecode::gecode
   PRIVATE_DEPS fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus pugixml::pugixml)
+redplan_library(redplan_sim         sim          DEPS redplan_search
+  PRIVATE_DEPS fmt::fmt)
+
+redplan_library(redplan_api         api          DEPS redplan_search gecode::gecode
+  PRIVATE_DEPS fmt::fmt)
+target_include_directories(redplan_api PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+set(REDPLAN_UMBRELLA_LIBS redplan_api)
 
 add_subdirectory(app)
+add_subdirectory(fzn)
+include(cmake/install.cmake)
 add_subdirectory(benchmarks)
 
 if(REDPLAN_TESTS)
