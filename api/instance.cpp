@@ -7,9 +7,7 @@
 namespace redplan {
 
 cp::ModelInstanceResult buildInstance(std::shared_ptr<const cp::Mission> mission, const PlannerOptions& options) {
-  cp::ModelOptions model = options.model;
-  model.flow = options.flow;  // as search::solve: the model reads its own copy of the flow options
-  return cp::buildModelInstance(std::move(mission), model);
+  return cp::buildModelInstance(std::move(mission), options.model);
 }
 
 Loaded loadMission(const LoadRequest& request) {

@@ -66,6 +66,10 @@ class MissionModel : public Gecode::IntMinimizeSpace {
   [[nodiscard]] const Gecode::BoolVarArray& satisfied() const { return satisfied_; }
   /// Agent takes part in the plan (serves a non-start requirement or moves).
   [[nodiscard]] const Gecode::BoolVarArray& used() const { return used_; }
+  /// SAF scaled by safetyResolution, and |alpha| * E/E_max scaled by costResolution: cost terms
+  /// a host may constrain (the public API documents them, include/redplan/model.hpp).
+  [[nodiscard]] Gecode::IntVar safety() const { return safety_; }
+  [[nodiscard]] Gecode::IntVar energyTerm() const { return energyTerm_; }
   /// A simple complete default branching in the order above (tests and first plans; search/
   /// provides the tuned strategies).
   void branchDefault();

@@ -42,8 +42,8 @@ struct Loaded {
 /// `redplan solve` does. Bad input is reported in diagnostics, never thrown.
 [[nodiscard]] Loaded loadMission(const LoadRequest& request);
 
-/// Build the model instance of an already loaded mission under `options` (options.model and
-/// options.flow), as `redplan solve` does. Errors in the result's diagnostics.
+/// Build the model instance of an already loaded mission under `options` (options.model, which
+/// holds the flow options too), as `redplan solve` does. Errors in the result's diagnostics.
 [[nodiscard]] cp::ModelInstanceResult buildInstance(std::shared_ptr<const cp::Mission> mission,
                                                     const PlannerOptions& options);
 
