@@ -7,9 +7,12 @@
 // the three cost weights at once.
 // Progress (one line per improving plan) goes to stderr, the summary to stdout, the plan file
 // (with its top-level status) is written atomically after each improvement and at the end.
-// Exit codes: 0 plan found, 1 proved infeasible, 2 bad input, 3 limit reached without a plan.
+// Exit codes: 0 plan found, 1 proved infeasible, 2 bad input, 3 limit reached without a plan,
+// 130 / 143 stopped by SIGINT / SIGTERM (summary and plan file as of then; a second signal ends
+// the process at once). The plan file's directory is checked before the mission is even loaded.
 #include <fmt/format.h>
 
+#include <csignal>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -18,6 +21,8 @@
 
 #include "app/command_registry.hpp"
 #include "app/mission_options.hpp"
+#include "app/output_file.hpp"
+#include "search/interrupt.hpp"
 #include "app/plan_viewer.hpp"
 #include "common/version.hpp"
 #include "cp/mission/mission_reader.hpp"
@@ -113,19 +118,63 @@ class CliObserver : public search::SolutionObserver {
       std::cerr << fmt::format("[{:8.2f}s] plan {}: cost {:.6f} bound {:.6f} gap {} nodes {} fails {} restarts {}\n",
                                p.stats.elapsedSeconds, count_, p.cost, p.bound, gapText(p.gap), p.stats.nodes,
                                p.stats.fails, p.stats.restarts);
-    if (!options_.output.planFile.empty()) {
+    if (!options_.output.planFile.empty() && !writeFailed_) {
       Diagnostics d;
-      if (!cp::writePlanFile(options_.output.planFile, plan, d)) std::cerr << d.format();
+      // Checked before the search, so this is rare (disk full, directory removed): say it once.
+      if (!cp::writePlanFile(options_.output.planFile, plan, d)) {
+        std::cerr << d.format();
+        writeFailed_ = true;
+      }
     }
   }
 
  private:
   const search::PlannerOptions& options_;
   int count_ = 0;
+  bool writeFailed_ = false;
 };
+
+/// The signal that interrupted the search (0: none). The first SIGINT / SIGTERM asks the search
+/// to stop (search::requestInterrupt, async-signal-safe); a second one ends the process at once.
+volatile std::sig_atomic_t gSignal = 0;
+
+extern "C" void onStopSignal(int sig) {
+  if (gSignal != 0) ::_exit(128 + sig);
+  gSignal = sig;
+  search::requestInterrupt();
+}
+
+/// Installs the handlers for the duration of a solve.
+class StopSignals {
+ public:
+  StopSignals() {
+    gSignal = 0;
+    search::clearInterrupt();
+    struct sigaction sa {};
+    sa.sa_handler = onStopSignal;
+    sigemptyset(&sa.sa_mask);
+    ::sigaction(SIGINT, &sa, &oldInt_);
+    ::sigaction(SIGTERM, &sa, &oldTerm_);
+  }
+  ~StopSignals() {
+    ::sigaction(SIGINT, &oldInt_, nullptr);
+    ::sigaction(SIGTERM, &oldTerm_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction oldInt_ {};
+  struct sigaction oldTerm_ {};
+};
+
+const char* signalName(int sig) { return sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a signal"; }
 
 void printSummary(const search::SolveResult& r, const search::PlannerOptions& o, std::ostream& out) {
   out << fmt::format("status: {}\n", search::toString(r.status));
+  if (gSignal != 0)
+    out << fmt::format("interrupted: {} stopped the search; status, plan and bound are as of then\n",
+                       signalName(gSignal));
   if (r.best) {
     const auto& c = r.best->cost;
     out << fmt::format("cost: {:.6f} (SAT {:.4f}, SAF {:.6f}, E {:.3f} kWh, E_max {:.3f} kWh)\n", c.cost, c.sat,
@@ -174,6 +223,7 @@ void printSummary(const search::SolveResult& r, const search::PlannerOptions& o,
 json summaryJson(const search::SolveResult& r, const search::PlannerOptions& o) {
   json j;
   j["status"] = search::toString(r.status);
+  j["interrupted"] = gSignal != 0 ? json(signalName(gSignal)) : json(nullptr);
   j["bound"] = r.bound ? json(*r.bound) : json(nullptr);
   j["gap"] = r.gap ? json(*r.gap) : json(nullptr);
   const auto& e = r.stats.engine;
@@ -215,6 +265,14 @@ ExitCode runSolve(const SolveArgs& args) {
     return ExitCode::BadInput;
   }
   std::cerr << diags.format();  // warnings (e.g. TemPl keys without meaning)
+  {
+    // Before anything long: a run that cannot write its plan file must not search first.
+    Diagnostics out;
+    if (!checkOutputFile(o.output.planFile, out)) {
+      std::cerr << out.format();
+      return ExitCode::BadInput;
+    }
+  }
   if (args.printOptions) std::cout << search::printOptions(o) << "\n";
 
   if (!args.view.empty() && !checkOutputPath(args.view, "--view", diags)) {
@@ -235,6 +293,7 @@ ExitCode runSolve(const SolveArgs& args) {
     std::cerr << "note: parallel search (--threads > 1) is not reproducible from the seed\n";
 
   CliObserver observer(o);
+  StopSignals signals;
   auto result = search::solve(loaded.mission, o, &observer);
   std::cerr << result.diagnostics.format();  // model errors, and why a model was not attempted
   if (result.status == search::SolveStatus::ModelError) return ExitCode::BadInput;
@@ -257,6 +316,7 @@ ExitCode runSolve(const SolveArgs& args) {
     std::cout << summaryJson(result, o).dump(2) << "\n";
   else
     printSummary(result, o, std::cout);
+  if (gSignal != 0) return gSignal == SIGTERM ? ExitCode::Terminated : ExitCode::Interrupted;
   switch (result.status) {
     case search::SolveStatus::Optimal:
     case search::SolveStatus::Feasible: return ExitCode::Ok;
@@ -270,7 +330,8 @@ ExitCode runSolve(const SolveArgs& args) {
 const CommandRegistration kRegistration(30, [](CLI::App& root, ExitCode& code) {
   auto args = std::make_shared<SolveArgs>();
   auto* cmd = root.add_subcommand("solve", "plan a mission: best plan, proved bound and gap (exit 0 plan, 1 infeasible, "
-                                           "2 bad input, 3 limit without plan)");
+                                           "2 bad input, 3 limit without plan, 130/143 stopped by "
+                                           "Ctrl-C/SIGTERM with the plan so far)");
   addMissionOptions(*cmd, args->mission);
   cmd->add_option("--config", args->config, "options file: TOML (see --print-options) or an upstream TemPl configuration XML");
   cmd->add_option("--weights", args->weights, "cost weights alpha,beta,epsilon (default 1,-100,-10)");

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `redplan verify MISSION PLAN.json`: re-checks a plan with the independent verifier (cp/plan)
-// and prints one line per violation. Exit 0 valid, 1 violations, 2 bad input.
+// and prints one line per violation. Exit 0 valid, 1 violations, 2 bad input, 5 the plan file
+// records no plan (what `solve --out` writes when it found none): nothing to verify.
 #include "app/verify_command.hpp"
 
 #include <fmt/format.h>
@@ -74,6 +75,14 @@ ExitCode runVerify(const VerifyArgs& args) {
   if (!loaded) return ExitCode::BadInput;
   const auto* plan = &loaded->plan;
   const auto* options = &loaded->options;
+  if (plan->agents.empty() && plan->requirements.empty()) {
+    // A file without agents and requirements is a solve's record of having no plan; "valid" would
+    // let a script that trusts exit 0 count it as a plan, and infeasibility is not verifiable here.
+    std::cerr << fmt::format("{}: nothing to verify: the file records no plan (status {}); a claim of "
+                             "infeasibility or of a limit is not something the verifier checks\n",
+                             args.planFile, cp::toString(plan->status));
+    return ExitCode::NothingToVerify;
+  }
   const auto report = cp::verifyPlan(*loaded->mission, *plan, *options);
   for (const auto& v : report.violations) std::cout << v.message << "\n";
   if (!args.quiet) {
@@ -89,7 +98,8 @@ ExitCode runVerify(const VerifyArgs& args) {
 
 const CommandRegistration kRegistration{40, [](CLI::App& root, ExitCode& exitCode) {
   auto args = std::make_shared<VerifyArgs>();
-  auto* cmd = root.add_subcommand("verify", "check a plan against its mission (semantics §3, §4); exit 1 on violations");
+  auto* cmd = root.add_subcommand("verify", "check a plan against its mission (semantics §3, §4); exit 1 on violations, "
+                                            "5 if the file records no plan");
   addMissionSourceOptions(*cmd, args->source);
   cmd->add_option("PLAN", args->planFile, "plan JSON file")->required();
   addSemanticOverrideOptions(*cmd, args->overrides);

@@ -11,6 +11,13 @@ enum class ExitCode : int {
   BadInput = 2,       ///< malformed or inconsistent input; diagnostics printed
   LimitNoPlan = 3,    ///< limit reached before any plan was found
   InternalError = 4,  ///< a bug: an invariant broke (please report)
+  /// verify: the plan file records no plan (a solve that found none: infeasible or a limit), so
+  /// there is nothing to check; a claim of infeasibility is not something the verifier checks
+  NothingToVerify = 5,
+  /// solve: stopped by SIGINT (Ctrl-C) / SIGTERM; the summary and the plan file are as of the
+  /// interruption (128 + the signal number, as a shell reports a killed command)
+  Interrupted = 130,
+  Terminated = 143,
 };
 
 }  // namespace redplan

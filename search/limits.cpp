@@ -2,7 +2,20 @@
 // LimitStop: the time/node/fail limits of a run, checked by every Gecode engine it starts.
 #include "search/limits.hpp"
 
+#include <atomic>
+
+#include "search/interrupt.hpp"
+
 namespace redplan::search {
+
+namespace {
+std::atomic<bool> gInterrupt{false};  // lock-free on every platform Gecode supports
+static_assert(std::atomic<bool>::is_always_lock_free, "requestInterrupt must be async-signal-safe");
+}  // namespace
+
+void requestInterrupt() noexcept { gInterrupt.store(true, std::memory_order_relaxed); }
+bool interruptRequested() noexcept { return gInterrupt.load(std::memory_order_relaxed); }
+void clearInterrupt() noexcept { gInterrupt.store(false, std::memory_order_relaxed); }
 
 Limits Limits::from(const SearchOptions& o) {
   Limits l;
@@ -13,6 +26,7 @@ Limits Limits::from(const SearchOptions& o) {
 }
 
 bool LimitStop::timeUp() const {
+  if (interruptRequested()) return true;  // an interrupt ends the run like the clock
   return limits_.timeSeconds > 0 && elapsed() >= limits_.timeSeconds;
 }
 
