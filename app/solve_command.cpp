@@ -10,6 +10,7 @@
 // Exit codes: 0 plan found, 1 proved infeasible, 2 bad input, 3 limit reached without a plan.
 #include <fmt/format.h>
 
+#include <array>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -107,6 +108,7 @@ class CliObserver : public search::SolutionObserver {
   CliObserver(const search::PlannerOptions& o) : options_(o) {}
   void onPlan(const cp::Plan& plan, const search::Progress& p) override {
     ++count_;
+    trace_.push_back({p.stats.elapsedSeconds, p.cost, p.bound});
     if (options_.output.progress)
       std::cerr << fmt::format("[{:8.2f}s] plan {}: cost {:.6f} bound {:.6f} gap {} nodes {} fails {} restarts {}\n",
                                p.stats.elapsedSeconds, count_, p.cost, p.bound, gapText(p.gap), p.stats.nodes,
@@ -116,10 +118,13 @@ class CliObserver : public search::SolutionObserver {
       if (!cp::writePlanFile(options_.output.planFile, plan, d)) std::cerr << d.format();
     }
   }
+  /// [seconds, cost, bound] of each improving plan, in order (the anytime trace of --json).
+  [[nodiscard]] const std::vector<std::array<double, 3>>& trace() const { return trace_; }
 
  private:
   const search::PlannerOptions& options_;
   int count_ = 0;
+  std::vector<std::array<double, 3>> trace_;
 };
 
 void printSummary(const search::SolveResult& r, const search::PlannerOptions& o, std::ostream& out) {
@@ -169,7 +174,8 @@ void printSummary(const search::SolveResult& r, const search::PlannerOptions& o,
   }
 }
 
-json summaryJson(const search::SolveResult& r, const search::PlannerOptions& o) {
+json summaryJson(const search::SolveResult& r, const search::PlannerOptions& o,
+                 const std::vector<std::array<double, 3>>& trace) {
   json j;
   j["status"] = search::toString(r.status);
   j["bound"] = r.bound ? json(*r.bound) : json(nullptr);
@@ -187,6 +193,7 @@ json summaryJson(const search::SolveResult& r, const search::PlannerOptions& o) 
                {"seconds", f.seconds},         {"nogoods_learnt", f.nogoodsLearnt},
                {"nogoods_used", f.nogoodsUsed}};
   j["plan"] = r.best ? json::parse(cp::planToJson(*r.best)) : json(nullptr);
+  j["trace"] = trace;  // read by `redplan bench` (docs/benchmarking.md)
   return j;
 }
 
@@ -240,7 +247,7 @@ ExitCode runSolve(const SolveArgs& args) {
     if (!cp::writePlanFile(o.output.planFile, plan, d)) std::cerr << d.format();
   }
   if (o.output.json)
-    std::cout << summaryJson(result, o).dump(2) << "\n";
+    std::cout << summaryJson(result, o, observer.trace()).dump(2) << "\n";
   else
     printSummary(result, o, std::cout);
   switch (result.status) {

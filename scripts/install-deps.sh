@@ -16,6 +16,7 @@ packages=(
   libcli11-dev             # command line
   libfmt-dev               # formatting
   doctest-dev              # unit tests
+  gnuplot-nox              # plots of `redplan bench report` and `redplan pareto` (SVG, PNG)
   clang libclang-rt-14-dev # libFuzzer targets run inside `make test`
 )
 

@@ -284,6 +284,10 @@ std::vector<OptionSpec> buildTable() {
                      REDPLAN_REF(model.horizonMaxSeconds), 0, 2e9));
   t.push_back(intOpt({"model.safety-resolution", "", "SAF is an integer in [0, this]", ""},
                      REDPLAN_REF(model.safetyResolution), 10, 1e8));
+  t.push_back(realOpt({"model.min-safety", "", "restriction SAF >= this (0 = none; 'optimal' then means among such plans)", ""},
+                      REDPLAN_REF(model.minSafety), 0, 1));
+  t.push_back(realOpt({"model.min-efficacy", "", "restriction SAT >= this (0 = none; 'optimal' then means among such plans)", ""},
+                      REDPLAN_REF(model.minEfficacy), 0, 1));
   t.push_back(intOpt({"model.cost-resolution", "", "integer cost units per unit of the real cost", ""},
                      REDPLAN_REF(model.costResolution), 10, 1e8));
   t.push_back(intOpt({"model.max-size", "", "do not post models estimated above this many variables and reified "

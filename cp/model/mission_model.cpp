@@ -444,6 +444,12 @@ void MissionModel::postCost() {
   else rel(*this, safety_, IRT_EQ, K);
   satCount_ = IntVar(*this, 0, std::max(0, R));
   linear(*this, satisfied_, IRT_EQ, satCount_);
+  // Epsilon-constraint restrictions (redplan pareto): the scaled SAF is floor(R * K), so
+  // SAF_int >= ceil(s * K) holds exactly when the real SAF reaches s on the K grid.
+  if (in.options.minSafety > 0)
+    rel(*this, safety_, IRT_GQ, static_cast<int>(std::ceil(in.options.minSafety * K - 1e-9)));
+  if (in.options.minEfficacy > 0)
+    rel(*this, satCount_, IRT_GQ, static_cast<int>(std::ceil(in.options.minEfficacy * R - 1e-9)));
   // Energy.
   std::vector<double> watts;
   IntArgs wattsInt;

@@ -34,6 +34,12 @@ struct ModelOptions {
   bool agentSequencing = true;   ///< travel between two requirements one agent serves bounds their times
   int horizonMaxSeconds = 0;     ///< upper bound on every timepoint [s]; 0: derived (docs/model.md)
   int safetyResolution = 100000; ///< SAF is an integer in [0, safetyResolution]
+  /// Restriction SAF >= this (0 = none); `redplan pareto` tightens it point by point, so
+  /// "optimal" then means optimal among the plans that meet it.
+  double minSafety = 0;
+  /// Restriction SAT >= this (fraction of requirements satisfied; 0 = none), for pareto's
+  /// efficacy axis with allow-partial.
+  double minEfficacy = 0;
   int costResolution = 1000000;  ///< cost units per unit of the real-valued cost (docs/model.md)
   bool layerOrderFromTimes = false;  ///< reserved: search the timepoint order (not implemented: order fixed)
   /// Refuse to post a model whose estimate (cp/model/model_size.hpp) exceeds this; 0 = no limit.
