@@ -161,6 +161,50 @@ void expandMissions(const std::string& file, const toml::table& t, Campaign& c, 
   }
 }
 
+/// `[[generate]]` tables: name, seeds and the size keys of `redplan generate`.
+void readGenerated(const std::string& file, const toml::node& node, Campaign& c, Diagnostics& diags) {
+  const auto* families = node.as_array();
+  if (families == nullptr) {
+    diags.error(posOf(file, node), "'generate' must be an array of tables ([[generate]])");
+    return;
+  }
+  static const std::set<std::string> kInts = {"mobile", "payloads", "sites", "requirements", "concurrency"};
+  std::set<std::string> names;
+  for (const auto& f : *families) {
+    const auto* t = f.as_table();
+    if (t == nullptr) {
+      diags.error(posOf(file, f), "'generate' must be an array of tables ([[generate]])");
+      continue;
+    }
+    GeneratedFamily g;
+    for (const auto& [key, value] : *t) {
+      const std::string k(key.str());
+      if (k == "name" && value.is_string()) {
+        g.name = value.as_string()->get();
+      } else if (k == "seeds") {
+        continue;
+      } else if (kInts.count(k) && value.is_integer()) {
+        g.args.insert(g.args.end(), {"--" + k, fmt::format("{}", value.as_integer()->get())});
+      } else if (k == "coords" && value.is_string()) {
+        g.args.insert(g.args.end(), {"--coords", value.as_string()->get()});
+      } else if (k == "functionalities" && value.is_boolean()) {
+        if (value.as_boolean()->get()) g.args.push_back("--functionalities");
+      } else {
+        diags.error(posOf(file, value), fmt::format("generate: unknown key or wrong type '{}' (expected name, seeds, "
+                                                    "mobile, payloads, sites, requirements, concurrency, coords, "
+                                                    "functionalities)", k));
+      }
+    }
+    g.seeds = intList(file, *t, "seeds", 0, 4294967295LL, diags);
+    if (g.seeds.empty()) g.seeds = {1};
+    bool safe = !g.name.empty();
+    for (char ch : g.name) safe = safe && (std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_');
+    if (!safe) diags.error(posOf(file, f), "generate: 'name' must be letters, digits, '-' or '_'");
+    else if (!names.insert(g.name).second) diags.error(posOf(file, f), fmt::format("generate: name '{}' is used twice", g.name));
+    c.generated.push_back(std::move(g));
+  }
+}
+
 }  // namespace
 
 std::string BenchRun::key() const { return fmt::format("{}|{}|{}|{}", mission, strategy, psiMobile, seed); }
@@ -170,6 +214,15 @@ std::string BenchRun::id() const {
   for (char& ch : stem)
     if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_') ch = '_';
   return fmt::format("{:05d}-{}-{}-psi{}-seed{}", index, stem, strategy, psiMobile, seed);
+}
+
+void Campaign::addGenerated(const fs::path& dir) {
+  for (const auto& g : generated)
+    for (long long seed : g.seeds) {
+      const std::string name = fmt::format("generated/{}-seed{}.xml", g.name, seed);
+      missions.push_back(name);
+      missionPaths.push_back((dir / name).string());
+    }
 }
 
 std::vector<BenchRun> Campaign::runs() const {
@@ -214,14 +267,10 @@ std::optional<Campaign> readCampaign(const fs::path& path, Diagnostics& diags) {
     if (!kKeys.count(std::string(key.str())))
       diags.error(posOf(file, node), fmt::format("unknown campaign key '{}'", key.str()));
   }
-  if (const toml::node* g = t.get("generate")) {
-    // Hook for generated mission families (issue 13): no `redplan generate` exists in this build,
-    // so a campaign lists generated files under `missions` instead.
-    diags.error(posOf(file, *g), "'generate' needs the `redplan generate` command, which this build does not "
-                                 "have; generate the files first and list them under 'missions'");
-  }
+  if (const toml::node* g = t.get("generate")) readGenerated(file, *g, c, diags);
   c.missionPatterns = stringList(file, t, "missions", diags);
-  if (c.missionPatterns.empty()) diags.error({file, 1, 1}, "the campaign names no 'missions'");
+  if (c.missionPatterns.empty() && c.generated.empty())
+    diags.error({file, 1, 1}, "the campaign names no 'missions' and no 'generate' family");
   c.strategies = stringList(file, t, "strategies", diags);
   if (c.strategies.empty()) c.strategies = {"lns"};
   const search::OptionSpec* strategy = search::findOption("search.strategy");

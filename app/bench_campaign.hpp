@@ -28,6 +28,13 @@ struct BenchRun {
   [[nodiscard]] std::string id() const;
 };
 
+/// A `[[generate]]` family: missions made by `redplan generate`, one per seed (docs/benchmarking.md).
+struct GeneratedFamily {
+  std::string name;               ///< `name`: the missions are generated/<name>-seed<S>.xml
+  std::vector<std::string> args;  ///< generate's size flags (--mobile N ...), from the table's keys
+  std::vector<long long> seeds;   ///< `seeds` of the family (generator seeds)
+};
+
 /// The parsed campaign file.
 struct Campaign {
   std::filesystem::path file;               ///< the campaign file
@@ -45,6 +52,11 @@ struct Campaign {
   std::vector<std::string> omPath;          ///< `om_path`: ontology directories passed to solve and verify
   std::string optionsToml;                  ///< the `[options]` table as a solve --config file (may be empty)
   std::vector<std::pair<std::string, std::string>> options;  ///< flattened `[options]`: name, value text
+  std::vector<GeneratedFamily> generated;   ///< `[[generate]]` families (missions added by addGenerated)
+
+  /// Append the generated missions (names generated/<family>-seed<S>.xml, files under `dir`),
+  /// after the listed ones; the files are made by bench_run before the runs start.
+  void addGenerated(const std::filesystem::path& dir);
 
   /// Every run in campaign order: mission, then psi_m, then strategy, then seed.
   [[nodiscard]] std::vector<BenchRun> runs() const;

@@ -311,8 +311,38 @@ std::string selfExecutable() {
   return ec ? std::string("redplan") : p.string();
 }
 
-ExitCode runCampaign(const Campaign& c, const RunSettings& s, std::ostream& err) {
+/// Make the missing generated missions with `redplan generate` (deterministic, so every shard
+/// and every resume makes the same files); false with generate's message when one fails.
+bool generateMissions(const Campaign& c, const RunSettings& s, std::ostream& err) {
+  std::error_code ec;
+  fs::create_directories(s.dir / "generated", ec);
+  for (const auto& g : c.generated)
+    for (long long seed : g.seeds) {
+      const fs::path file = s.dir / "generated" / fmt::format("{}-seed{}.xml", g.name, seed);
+      if (fs::exists(file)) continue;
+      std::vector<std::string> a = {s.selfExe, "generate"};
+      a.insert(a.end(), g.args.begin(), g.args.end());
+      a.insert(a.end(), {"--seed", std::to_string(seed), "-o", file.string()});
+      for (const auto& d : c.omPath) a.insert(a.end(), {"--om-path", d});
+      ProcessPool pool;
+      const fs::path log = s.dir / "logs" / fmt::format("generate-{}-seed{}.err", g.name, seed);
+      pool.start(0, a, "/dev/null", log.string(), {600, 0});
+      std::vector<ProcessPool::Finished> done;
+      while (done.empty()) done = pool.poll(1.0);
+      if (!done.front().outcome.exited || done.front().outcome.exitCode != 0) {
+        err << slurp(log) << fmt::format("{}: error: generate family '{}' seed {} failed (see {})\n",
+                                         c.file.string(), g.name, seed, log.string());
+        return false;
+      }
+    }
+  return true;
+}
+
+ExitCode runCampaign(const Campaign& campaign, const RunSettings& s, std::ostream& err) {
   if (!prepareDir(s.dir, s.resume, err)) return ExitCode::BadInput;
+  if (!generateMissions(campaign, s, err)) return ExitCode::BadInput;
+  Campaign c = campaign;
+  c.addGenerated(fs::absolute(s.dir));
   const fs::path copy = s.dir / kCampaignCopy;
   if (s.resume && fs::exists(copy) && slurp(copy) != c.text)
     err << fmt::format("{}: warning: the campaign file differs from the one this directory was started with\n",
@@ -343,7 +373,7 @@ ExitCode runCampaign(const Campaign& c, const RunSettings& s, std::ostream& err)
     todo.push_back(r);
   }
   CampaignRunner runner(c, s, err);
-  return runner.run(std::move(todo), skipped);
+  return runner.run(std::move(todo), skipped);  // c outlives the runner
 }
 
 ExitCode mergeCampaigns(const std::vector<fs::path>& dirs, const fs::path& out, std::ostream& err) {
@@ -361,6 +391,11 @@ ExitCode mergeCampaigns(const std::vector<fs::path>& dirs, const fs::path& out, 
     if (campaignText.empty()) campaignText = text;
     else if (text != campaignText)
       err << fmt::format("{}: warning: its campaign file differs from {}'s\n", d.string(), dirs.front().string());
+    std::error_code gen;
+    if (fs::is_directory(d / "generated")) {  // generated missions, so merged plans verify
+      fs::create_directories(out / "generated", gen);
+      fs::copy(d / "generated", out / "generated", fs::copy_options::skip_existing, gen);
+    }
     for (auto& r : readResults(d / kResultsFile)) {
       const std::string key = r["key"].get<std::string>();
       if (byKey.count(key)) {

@@ -295,4 +295,25 @@ TEST_CASE("bench cli: bad campaigns are one positioned error, exit 2, and no out
   CHECK(r.err.find("bad.toml:4:") != std::string::npos);
   CHECK_FALSE(fs::exists(dir));
 }
+
+TEST_CASE("bench cli: [[generate]] families are made by redplan generate and benchmarked like listed missions") {
+  const fs::path campaign = scratch("generated.toml");
+  write(campaign, "strategies = [\"bab\"]\ntime_limit = 2\n[[generate]]\nname = \"small\"\nmobile = 2\n"
+                  "payloads = 2\nsites = 2\nrequirements = 2\nseeds = [1, 2]\n");
+  const fs::path dir = scratch("generated");
+  Run r = runRedplan("bench " + campaign.string() + " -o " + dir.string());
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  const auto all = records(dir);
+  REQUIRE(all.size() == 2);
+  CHECK(all[0]["mission"] == "generated/small-seed1.xml");
+  CHECK(all[1]["mission"] == "generated/small-seed2.xml");
+  for (const auto& rec : all) {
+    CAPTURE(rec.dump());
+    CHECK(fs::exists(dir / rec["mission"].get<std::string>()));
+    // solvable by construction: a plan within the limit, and it verifies
+    CHECK((rec["status"] == "optimal" || rec["status"] == "feasible"));
+    CHECK(rec["verified"] == true);
+  }
+}
 }
