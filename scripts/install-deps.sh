@@ -18,6 +18,10 @@ packages=(
   doctest-dev              # unit tests
   gnuplot-nox              # plots of `redplan bench report` and `redplan pareto` (SVG, PNG)
   clang libclang-rt-14-dev # libFuzzer targets run inside `make test`
+  jq                       # benchmark scripts read --json output (simulate.sh, upstream_comparison.sh)
+  minizinc flatzinc        # MiniZinc route: fzn-redplan tests, Gecode's FlatZinc library and solver config
+  chromium                 # the plan viewer's tests load its page in a real (headless) browser
+  libpng-dev               # ... and decode the browser's screenshot
 )
 
 missing=()
