@@ -37,29 +37,37 @@ predicate redplan_transport_capacity(array[int] of var int: from, array[int] of 
 % A float in [0, 1] (probabilities): bounding every intermediate keeps float solvers finite.
 function var 0.0..1.0: redplan_unit(var float: x) = let { var 0.0..1.0: y; constraint y = x; } in y;
 
+% min(0, x) on a bounded variable: exp of it never overflows (the hazard of te is at least that of ts).
+function var float: redplan_nonpositive(var float: x) =
+  let { var (if has_bounds(x) then min(0.0, lb(x)) else -1e9 endif)..0.0: y = min(x, 0.0); } in y;
+
 % Survival of one instance over [ts, te] (kind 0 constant, 1 exponential, 2 Weibull).
 % Bounded to [0, 1]: float solvers need finite domains for exp and products.
 function var float: redplan_survival(int: kind, float: p, float: lambda, float: eta, float: beta,
                                      var int: ts, var int: te) =
   let { var 0.0..1.0: s;
         constraint if kind = 0 then s = 1.0 - p
-                   elseif kind = 1 then s = redplan_unit(exp(-lambda * int2float(te - ts)))
-                   else s = redplan_unit(exp(redplan_weibull_hazard(ts, eta, beta) - redplan_weibull_hazard(te, eta, beta)))
+                   elseif kind = 1 then s = redplan_unit(exp(-lambda * int2float(max(0, te - ts))))
+                   else s = redplan_unit(exp(redplan_nonpositive(redplan_weibull_hazard(ts, eta, beta)
+                                                                 - redplan_weibull_hazard(te, eta, beta))))
                    endif; }
   in s;
 
 % (t / eta)^beta for t >= 0, as a float (0 at t = 0, where ln is undefined). Every intermediate
 % is computed at the root on a bounded variable (tp = max(t, 1)), then selected by t = 0.
 function var float: redplan_weibull_hazard(var int: t, float: eta, float: beta) =
+  if is_fixed(t) then (if fix(t) <= 0 then 0.0 else pow(int2float(fix(t)) / eta, beta) endif)
+  else
   let { int: lo = max(1, lb(t)); int: hi = max(1, ub(t));
         var lo..hi: tp = max(t, 1);
-        var ln(int2float(lo) / eta)..ln(int2float(hi) / eta): lt = ln(int2float(tp) / eta);
-        float: hmax = pow(int2float(hi) / eta, beta);
-        var 0.0..hmax: hz;
-        constraint hz = exp(beta * lt);
+        % domains widened by a little so that rounding of ln/exp never makes them inconsistent
+        var (ln(int2float(lo) / eta) - 1e-9)..(ln(int2float(hi) / eta) + 1e-9): lt = ln(int2float(tp) / eta);
+        float: hmax = pow(int2float(hi) / eta, beta) * (1.0 + 1e-9) + 1e-9;
+        var 0.0..hmax: hz = exp(beta * lt);
         var 0.0..hmax: h;
         constraint (t = 0 -> h = 0.0) /\ (t > 0 -> h = hz); }
-  in h;
+  in h
+  endif;
 
 % x^k for a probability x and an integer k >= 0, by products (Gecode has no float_pow).
 function var 0.0..1.0: redplan_ipow(var 0.0..1.0: x, int: k) =
@@ -118,3 +126,58 @@ predicate redplan_energy_bound(array[int] of var bool: used, var int: h, var int
         var float: watts = sum (a in index_set(u) where w[a] != 0.0) (w[a] * bool2float(u[a]));
         var float: v = scale * watts * int2float(h) + 1e-7; }
   in int2float(e) <= v /\ int2float(e) + 1.0 > v;
+
+predicate redplan_route_presence(array[int] of var bool: x, array[int] of var int: pos,
+                                 array[int] of int: location, array[int] of int: first,
+                                 array[int] of int: last) =
+  let { array[int] of var bool: b = array1d(x);
+        array[int] of var int: p = array1d(pos);
+        array[int] of int: loc = array1d(location);
+        array[int] of int: f = array1d(first);
+        array[int] of int: l = array1d(last); }
+  in forall (r in index_set(b)) (b[r] -> forall (k in f[r]..l[r]) (p[k + 1] = loc[r]));
+
+predicate redplan_leg_timing(array[int] of var int: pos, var int: gap, int: layer, int: locations,
+                             array[int] of int: agent_type, array[int] of int: mobile,
+                             array[int] of int: travel, float: coalition_seconds,
+                             float: agent_seconds, int: upstream) =
+  let { int: A = length(agent_type);
+        int: W = layer + 2;   % positions per agent
+        int: L = locations;
+        array[int] of var int: p = array1d(pos);
+        array[int] of int: ty = array1d(agent_type);
+        array[int] of int: mob = array1d(mobile);
+        array[int] of int: tt = array1d(travel);
+        constraint assert(length(p) = A * W, "redplan_leg_timing: pos must be agents x (layer + 2)");
+        % Coalition key of agent a at the layer: the code of its last move before it, or -a.
+        array[1..A] of var int: key = [
+          let { array[int] of var int: q = [p[(a - 1) * W + j + 1] | j in 0..layer]; }
+          in redplan_last_move_key(q, layer, L, -a)
+        | a in 1..A]; }
+  in forall (l in 0..L - 1, l2 in 0..L - 1 where l != l2) (
+       let { array[1..A] of var bool: member = [p[(a - 1) * W + layer + 1] = l /\ p[(a - 1) * W + layer + 2] = l2 | a in 1..A];
+             var int: size = sum (a in 1..A) (bool2int(member[a]));
+             var int: coalitions = sum (a in 1..A) (bool2int(member[a] /\
+                                     forall (b in 1..a - 1) (not (member[b] /\ key[b] = key[a]))));
+             var int: slowest = max ([0] ++ [bool2int(member[a]) * tt[ty[a] * L * L + l * L + l2 + 1]
+                                             | a in 1..A where mob[a] != 0]);
+             var int: rho; 
+             constraint rho = if coalitions > 1
+                              then redplan_ceil_seconds(coalition_seconds, coalitions, agent_seconds, size)
+                              else 0 endif; }
+       in gap >= slowest + rho);
+
+% The key of the last move among positions q[1..k+1] (layers 0..k) before layer k: the move in
+% gap j (q[j+1] != q[j+2]) as (j * L + from) * L + to, latest first; `none` if it never moved.
+function var int: redplan_last_move_key(array[int] of var int: q, int: k, int: L, int: none) =
+  if k = 0 then none
+  else let { int: j = k - 1; }
+       in if q[j + 1] != q[j + 2] then (j * L + q[j + 1]) * L + q[j + 2]
+          else redplan_last_move_key(q, k - 1, L, none) endif
+  endif;
+
+% ceil(ta * c + tb * n) for integral ta, tb (the TransTerrA values) in integer arithmetic.
+function var int: redplan_ceil_seconds(float: ta, var int: c, float: tb, var int: n) =
+  let { constraint assert(ta = int2float(floor(ta)) /\ tb = int2float(floor(tb)),
+                          "redplan_leg_timing decomposition: reconfiguration seconds must be integers"); }
+  in floor(ta) * c + floor(tb) * n;
