@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// End-to-end tests of `redplan pareto` (issue 13) on missions/tiny/redundant-survey.xml, where
+// End-to-end tests of `redplan pareto` (issue 13) on missions/pareto/redundant-survey.xml, where
 // each extra rover raises SAF and costs energy: at least three mutually non-dominated points,
 // each SAF meets its epsilon, each plan file passes `redplan verify`, and the table and plot
 // exist. Non-domination is re-checked here from the numbers, not taken from the tool's flag.
@@ -52,7 +52,7 @@ bool dominates(const json& a, const json& b) {
 
 TEST_SUITE("app") {
 TEST_CASE("pareto cli: redundant-survey gives >= 3 non-dominated verified points, each SAF meets its epsilon") {
-  const fs::path mission = kMissionsDir / "tiny" / "redundant-survey.xml";
+  const fs::path mission = kMissionsDir / "pareto" / "redundant-survey.xml";
   const fs::path dir = scratch("front");
   std::string err;
   const int code = runRedplan("pareto " + mission.string() + " --psi-mobile 0..2 --time-limit 2 --strategy bab -o " +
@@ -89,6 +89,8 @@ TEST_CASE("pareto cli: redundant-survey gives >= 3 non-dominated verified points
     CAPTURE(f);
     CHECK(fs::file_size(dir / f) > 100);
   }
+  // The hand-written plan beside the mission (two rovers on separate legs) is valid.
+  CHECK(runRedplan("verify -q " + mission.string() + " " + (kMissionsDir / "pareto" / "redundant-survey.plan.json").string()) == 0);
   // A second run into the same directory is refused before any work.
   CHECK(runRedplan("pareto " + mission.string() + " -o " + dir.string()) == 2);
 }
