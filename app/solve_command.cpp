@@ -12,6 +12,7 @@
 // the process at once). The plan file's directory is checked before the mission is even loaded.
 #include <fmt/format.h>
 
+#include <array>
 #include <csignal>
 #include <iostream>
 #include <map>
@@ -114,6 +115,7 @@ class CliObserver : public search::SolutionObserver {
   CliObserver(const search::PlannerOptions& o) : options_(o) {}
   void onPlan(const cp::Plan& plan, const search::Progress& p) override {
     ++count_;
+    trace_.push_back({p.stats.elapsedSeconds, p.cost, p.bound});
     if (options_.output.progress)
       std::cerr << fmt::format("[{:8.2f}s] plan {}: cost {:.6f} bound {:.6f} gap {} nodes {} fails {} restarts {}\n",
                                p.stats.elapsedSeconds, count_, p.cost, p.bound, gapText(p.gap), p.stats.nodes,
@@ -127,11 +129,14 @@ class CliObserver : public search::SolutionObserver {
       }
     }
   }
+  /// [seconds, cost, bound] of each improving plan, in order (the anytime trace of --json).
+  [[nodiscard]] const std::vector<std::array<double, 3>>& trace() const { return trace_; }
 
  private:
   const search::PlannerOptions& options_;
   int count_ = 0;
   bool writeFailed_ = false;
+  std::vector<std::array<double, 3>> trace_;
 };
 
 /// The signal that interrupted the search (0: none). The first SIGINT / SIGTERM asks the search
@@ -220,7 +225,8 @@ void printSummary(const search::SolveResult& r, const search::PlannerOptions& o,
   }
 }
 
-json summaryJson(const search::SolveResult& r, const search::PlannerOptions& o) {
+json summaryJson(const search::SolveResult& r, const search::PlannerOptions& o,
+                 const std::vector<std::array<double, 3>>& trace) {
   json j;
   j["status"] = search::toString(r.status);
   j["interrupted"] = gSignal != 0 ? json(signalName(gSignal)) : json(nullptr);
@@ -239,6 +245,7 @@ json summaryJson(const search::SolveResult& r, const search::PlannerOptions& o) 
                {"seconds", f.seconds},         {"nogoods_learnt", f.nogoodsLearnt},
                {"nogoods_used", f.nogoodsUsed}};
   j["plan"] = r.best ? json::parse(cp::planToJson(*r.best)) : json(nullptr);
+  j["trace"] = trace;  // read by `redplan bench` (docs/benchmarking.md)
   return j;
 }
 
@@ -313,7 +320,7 @@ ExitCode runSolve(const SolveArgs& args) {
       std::cerr << d.format();
   }
   if (o.output.json)
-    std::cout << summaryJson(result, o).dump(2) << "\n";
+    std::cout << summaryJson(result, o, observer.trace()).dump(2) << "\n";
   else
     printSummary(result, o, std::cout);
   if (gSignal != 0) return gSignal == SIGTERM ? ExitCode::Terminated : ExitCode::Interrupted;

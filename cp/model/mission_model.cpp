@@ -404,6 +404,13 @@ IntVarArgs MissionModel::postReliabilityAndSafety() {
   safety_ = IntVar(*this, 0, K);
   if (safIn.size() > 0) min(*this, safIn, safety_);
   else rel(*this, safety_, IRT_EQ, K);
+  // Epsilon-constraint restrictions (redplan pareto): the scaled SAF is floor(R * K), so
+  // SAF_int >= ceil(s * K) holds exactly when the real SAF reaches s on the K grid.
+  if (in.options.minSafety > 0)
+    rel(*this, safety_, IRT_GQ, static_cast<int>(std::ceil(in.options.minSafety * K - 1e-9)));
+  if (in.options.minEfficacy > 0)
+    linear(*this, satisfied_, IRT_GQ,
+           static_cast<int>(std::ceil(in.options.minEfficacy * in.requirementCount() - 1e-9)));
   return durations;
 }
 
