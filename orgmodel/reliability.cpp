@@ -17,9 +17,10 @@ double rsub(std::uint32_t required, double available, double survival) {
 }
 
 namespace {
-double weibullSurvival(double t, double eta, double beta) {
-  if (t <= 0.0 || eta <= 0.0) return 1.0;
-  return std::exp(-std::pow(t / eta, beta));
+/// Cumulative hazard H(t) = (t/eta)^beta of a Weibull model, S(t) = exp(-H(t)).
+double weibullHazard(double t, double eta, double beta) {
+  if (t <= 0.0 || eta <= 0.0) return 0.0;
+  return std::pow(t / eta, beta);
 }
 }  // namespace
 
@@ -29,11 +30,10 @@ double survivalProbability(const FailureModel& failure, Duration ts, Duration te
   switch (failure.kind) {
     case FailureModel::Kind::Constant: return std::clamp(1.0 - failure.p, 0.0, 1.0);
     case FailureModel::Kind::Exponential: return std::exp(-failure.lambda * (t1 - t0));
-    case FailureModel::Kind::Weibull: {
-      const double s0 = weibullSurvival(t0, failure.eta, failure.beta);
-      if (s0 <= 0.0) return 0.0;
-      return weibullSurvival(t1, failure.eta, failure.beta) / s0;
-    }
+    case FailureModel::Kind::Weibull:
+      // S(t1)/S(t0) = exp(-(H(t1) - H(t0))): the ratio of the two survivals underflows to 0/0 once
+      // t0 is a few hundred eta (plans of 10^7 s with eta = 36000 s), the hazard difference does not.
+      return std::exp(-(weibullHazard(t1, failure.eta, failure.beta) - weibullHazard(t0, failure.eta, failure.beta)));
   }
   return 1.0;
 }

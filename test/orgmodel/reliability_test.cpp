@@ -107,6 +107,10 @@ TEST_SUITE("orgmodel") {
     auto surv = [](double t) { return std::exp(-std::pow(t / 36000.0, 1.5)); };
     CHECK(survivalProbability(weibull, Duration{3600}, Duration{7200}) == doctest::Approx(surv(7200) / surv(3600)));
     CHECK(survivalProbability(weibull, Duration{0}, Duration{0}) == 1.0);
+    // late intervals: S(ts) itself underflows to 0 (exp(-1e4)), the conditional survival does not;
+    // beta = 1 is memoryless, so a 3600 s interval keeps exp(-0.1) however late it starts
+    const FailureModel late{FailureModel::Kind::Weibull, 0, 0, 36000, 1.0, {}};
+    CHECK(survivalProbability(late, Duration{3.6e8}, Duration{3.6e8 + 3600}) == doctest::Approx(std::exp(-0.1)));
     // memoryless only for beta = 1: a later interval of the same length is less reliable for beta > 1
     CHECK(survivalProbability(weibull, Duration{36000}, Duration{39600}) < survivalProbability(weibull, Duration{0}, Duration{3600}));
     // interval-dependent reliability through the model's own failure models
