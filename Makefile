@@ -4,7 +4,7 @@ BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc)
 PAPER_MISSION := missions/paper/lunar-transterra.xml
 
-.PHONY: all deps configure build run test clean
+.PHONY: all deps configure build run test fuzz-long clean
 
 all: build
 
@@ -23,6 +23,11 @@ run: build
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+# Each fuzzer (mission reader, OWL reader) for >= 1 000 000 executions; long (tens of minutes on
+# the 2-core box), so not part of `make test` (which fuzzes 60 s each).
+fuzz-long: configure
+	@cmake --build $(BUILD_DIR) -j $(JOBS) --target fuzz-long
 
 clean:
 	@rm -rf $(BUILD_DIR)

@@ -41,3 +41,23 @@ foreach(name mission_reader owl_reader)
   set_tests_properties(fuzz_${name} PROPERTIES TIMEOUT 300 LABELS fuzz
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0;UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
 endforeach()
+
+# `make fuzz-long` (top-level Makefile) / `cmake --build build --target fuzz-long`: each fuzzer
+# for at least 1 000 000 executions (libFuzzer -runs), same seeds and limits as the 60 s tests,
+# not part of `make test`. The corpus directories above collect what the runs find.
+set(_fuzz_long_cmds)
+foreach(name mission_reader owl_reader)
+  if(name STREQUAL "mission_reader")
+    set(_seeds ${_mission_seeds})
+  else()
+    set(_seeds ${_owl_seeds})
+  endif()
+  list(APPEND _fuzz_long_cmds
+    COMMAND ${CMAKE_COMMAND} -E echo "fuzz-long: fuzz_${name}, 1000000 runs"
+    COMMAND ${CMAKE_COMMAND} -E env "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0"
+            "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1"
+            ${_fuzz_bin}/fuzz_${name} -runs=1000000 -timeout=10 -max_len=65536 -rss_limit_mb=2048
+            -print_final_stats=1 ${CMAKE_CURRENT_BINARY_DIR}/corpus_${name} ${_seeds})
+endforeach()
+add_custom_target(fuzz-long ${_fuzz_long_cmds} DEPENDS redplan_fuzzers USES_TERMINAL
+  COMMENT "fuzzing each reader for 1 000 000 executions")
