@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "app/plan_viewer.hpp"
 
+#include "app/output_file.hpp"
+
 #include <fmt/format.h>
 
 #include <stdexcept>
@@ -48,17 +50,11 @@ bool writePlanViewer(const std::filesystem::path& file, const cp::Mission& missi
 }
 
 bool checkOutputPath(const std::filesystem::path& file, const std::string& option, Diagnostics& diags) {
-  std::error_code ec;
-  const auto dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
-  if (file.empty() || !std::filesystem::is_directory(dir, ec)) {
-    diags.error({option, 0, 0}, fmt::format("cannot write '{}': directory '{}' does not exist", file.string(), dir.string()));
+  if (file.empty()) {
+    diags.error({option, 0, 0}, "cannot write an output file without a name");
     return false;
   }
-  if (std::filesystem::is_directory(file, ec)) {
-    diags.error({option, 0, 0}, fmt::format("cannot write '{}': it is a directory", file.string()));
-    return false;
-  }
-  return true;
+  return checkOutputFile(file, diags);  // one check for every output file (app/output_file.hpp)
 }
 
 }  // namespace redplan::app
