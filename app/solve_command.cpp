@@ -7,7 +7,8 @@
 // the three cost weights at once.
 // Progress (one line per improving plan) goes to stderr, the summary to stdout, the plan file
 // (with its top-level status) is written atomically after each improvement and at the end.
-// Exit codes: 0 plan found, 1 proved infeasible, 2 bad input, 3 limit reached without a plan.
+// Exit codes: 0 plan found (optimal or feasible), 1 proved infeasible, 2 bad input, 3 limit reached
+// without a plan, 8 optimal only under the named restrictions, 9 infeasible only under them.
 #include <fmt/format.h>
 
 #include <iostream>
@@ -124,13 +125,23 @@ class CliObserver : public search::SolutionObserver {
 
 void printSummary(const search::SolveResult& r, const search::PlannerOptions& o, std::ostream& out) {
   out << fmt::format("status: {}\n", search::toString(r.status));
+  // What the status and bound cover: the caps always, and every restriction the search worked under.
+  out << fmt::format("caps: psi_mobile {}, psi_immobile {} (optimal means optimal within these)\n", o.model.psiMobile,
+                     o.model.psiImmobile);
+  if (r.restrictions.empty()) {
+    out << "restrictions: none (the status holds for the mission)\n";
+  } else {
+    out << "restrictions (status and bound hold only among the plans these leave):\n";
+    for (const auto& x : r.restrictions) out << fmt::format("  {}: {}\n", x.id, x.text);
+  }
   if (r.best) {
     const auto& c = r.best->cost;
     out << fmt::format("cost: {:.6f} (SAT {:.4f}, SAF {:.6f}, E {:.3f} kWh, E_max {:.3f} kWh)\n", c.cost, c.sat,
                        c.saf, c.energyKwh, c.eMaxKwh);
   }
-  if (r.bound) out << fmt::format("bound: {:.6f}\n", *r.bound);
-  if (r.gap) out << fmt::format("gap: {}\n", gapText(*r.gap));
+  if (r.bound)
+    out << fmt::format("bound: {:.6f}{}\n", *r.bound, r.restrictions.empty() ? "" : " (under the restrictions)");
+  if (r.gap) out << fmt::format("gap: {}{}\n", gapText(*r.gap), r.restrictions.empty() ? "" : " (under the restrictions)");
   const auto& e = r.stats.engine;
   out << fmt::format("search: {} strategy, seed {}, {} thread(s); nodes {} fails {} restarts {} solutions {}\n",
                      search::toString(o.search.strategy), o.seed, o.search.threads, e.nodes, e.fails, e.restarts,
@@ -172,6 +183,12 @@ void printSummary(const search::SolveResult& r, const search::PlannerOptions& o,
 json summaryJson(const search::SolveResult& r, const search::PlannerOptions& o) {
   json j;
   j["status"] = search::toString(r.status);
+  json restrictions = json::array();
+  for (const auto& x : r.restrictions) restrictions.push_back({{"id", x.id}, {"text", x.text}});
+  j["restrictions"] = restrictions;
+  j["caps"] = {{"psi_mobile", o.model.psiMobile}, {"psi_immobile", o.model.psiImmobile}};
+  // A bound under restrictions bounds only the restricted plans, not the mission's optimum.
+  j["bound_under_restriction"] = !r.restrictions.empty();
   j["bound"] = r.bound ? json(*r.bound) : json(nullptr);
   j["gap"] = r.gap ? json(*r.gap) : json(nullptr);
   const auto& e = r.stats.engine;
@@ -197,6 +214,8 @@ cp::Plan emptyPlan(const search::SolveResult& r, const search::PlannerOptions& o
   p.missionFile = missionFile;
   p.options = o.model.semantics;
   p.status = search::toPlanStatus(r.status);
+  p.restrictions = r.restrictions;
+  p.caps = cp::RedundancyCaps{o.model.psiMobile, o.model.psiImmobile};
   p.cost.bound = r.bound;
   p.statistics.nodes = r.stats.engine.nodes;
   p.statistics.fails = r.stats.engine.fails;
@@ -249,6 +268,8 @@ ExitCode runSolve(const SolveArgs& args) {
     case search::SolveStatus::Infeasible: return ExitCode::NegativeResult;
     case search::SolveStatus::LimitReached: return ExitCode::LimitNoPlan;
     case search::SolveStatus::ModelError: return ExitCode::BadInput;
+    case search::SolveStatus::OptimalUnderRestriction: return ExitCode::RestrictedOptimal;
+    case search::SolveStatus::InfeasibleUnderRestriction: return ExitCode::RestrictedInfeasible;
   }
   return ExitCode::InternalError;
 }
@@ -256,7 +277,8 @@ ExitCode runSolve(const SolveArgs& args) {
 const CommandRegistration kRegistration(30, [](CLI::App& root, ExitCode& code) {
   auto args = std::make_shared<SolveArgs>();
   auto* cmd = root.add_subcommand("solve", "plan a mission: best plan, proved bound and gap (exit 0 plan, 1 infeasible, "
-                                           "2 bad input, 3 limit without plan)");
+                                           "2 bad input, 3 limit without plan, 8 optimal and 9 infeasible only under "
+                                           "the restrictions the summary names)");
   addMissionOptions(*cmd, args->mission);
   cmd->add_option("--config", args->config, "options file: TOML (see --print-options) or an upstream TemPl configuration XML");
   cmd->add_option("--weights", args->weights, "cost weights alpha,beta,epsilon (default 1,-100,-10)");

@@ -20,6 +20,7 @@
 
 #include "cp/mission/mission_reader.hpp"
 #include "cp/model/mission_model.hpp"
+#include "cp/model/restrictions.hpp"
 #include "cp/plan/verifier.hpp"
 #include "search/branching.hpp"
 #include "search/planner_options.hpp"
@@ -53,8 +54,10 @@ Row runOne(const std::shared_ptr<const cp::Mission>& mission, const search::Plan
   auto* root = new cp::MissionModel(built.instance);
   search::postMissionBranching(*root, o.search, o.seed);
   const auto shared = root->transportFlow();  // counters outlive the engine
+  // An exhausted search claims optimal/infeasible only without restrictions (cp/model/restrictions.hpp).
+  const bool restricted = !cp::searchRestrictions(*built.instance).empty();
   if (root->status() == Gecode::SS_FAILED) {
-    row.outcome = "infeasible";
+    row.outcome = std::string(cp::toString(cp::exhaustedPlanStatus(false, restricted)));
     delete root;
     return row;
   }
@@ -81,7 +84,8 @@ Row runOne(const std::shared_ptr<const cp::Mission>& mission, const search::Plan
   row.nodes = st.node;
   row.fails = st.fail;
   const bool complete = !engine.stopped();
-  row.outcome = row.plans > 0 ? (complete ? "optimal" : "feasible") : (complete ? "infeasible" : "unknown");
+  row.outcome = complete ? std::string(cp::toString(cp::exhaustedPlanStatus(row.plans > 0, restricted)))
+                         : (row.plans > 0 ? "feasible" : "unknown");
   if (shared.stats) {
     row.checks = shared.stats->checks.load();
     row.lpChecks = shared.stats->lpChecks.load();

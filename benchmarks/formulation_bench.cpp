@@ -17,6 +17,7 @@
 
 #include "cp/mission/mission_reader.hpp"
 #include "cp/model/mission_model.hpp"
+#include "cp/model/restrictions.hpp"
 #include "cp/plan/verifier.hpp"
 
 using namespace redplan;
@@ -70,7 +71,10 @@ Row run(const std::shared_ptr<const Mission>& mission, const std::string& name, 
   row.nodes = engine.statistics().node;
   row.fails = engine.statistics().fail;
   const bool exhausted = !engine.stopped();
-  row.status = row.solutions > 0 ? (exhausted ? "optimal" : "feasible") : (exhausted ? "infeasible" : "unknown");
+  // An exhausted search claims optimal/infeasible only without restrictions (cp/model/restrictions.hpp).
+  const bool restricted = !searchRestrictions(*built.instance).empty();
+  row.status = exhausted ? std::string(toString(exhaustedPlanStatus(row.solutions > 0, restricted)))
+                         : (row.solutions > 0 ? "feasible" : "unknown");
   if (plan) row.verified = verifyPlan(*mission, *plan, plan->options).valid() ? "yes" : "NO";
   return row;
 }

@@ -99,18 +99,18 @@ int main(int argc, char** argv) {
 
   std::ofstream csv(outPrefix + ".csv");
   csv << "mission,expected,strategy,seed,psi_mobile,time_limit,status,cost,bound,gap,sat,saf,energy_kwh,"
-         "time_first,time_best,elapsed,nodes,fails,restarts,verified\n";
+         "time_first,time_best,elapsed,nodes,fails,restarts,verified,restrictions\n";
   nlohmann::json rows = nlohmann::json::array();
   std::string md = "| mission | expected | strategy | seed | ψ_m | status | cost | bound | gap | SAF | first [s] | best [s] | "
-                   "nodes | fails | restarts | verified |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+                   "nodes | fails | restarts | verified | restrictions |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& m : missions) {
     cp::LoadOptions load;
     load.catalog = orgmodel::Catalog::fromEnvironment();
     auto loaded = cp::loadMission(m.path, load);
     if (!loaded.mission) {
       std::cerr << loaded.diagnostics.format();
-      csv << fmt::format("{},{},,,,,bad-input,,,,,,,,,,,,,\n", m.path, m.expected);
-      md += fmt::format("| `{}` | {} | | | | bad input | | | | | | | | | | |\n", m.path, m.expected);
+      csv << fmt::format("{},{},,,,,bad-input,,,,,,,,,,,,,,\n", m.path, m.expected);
+      md += fmt::format("| `{}` | {} | | | | bad input | | | | | | | | | | | |\n", m.path, m.expected);
       continue;
     }
     for (const auto& st : strategies)
@@ -137,10 +137,13 @@ int main(int argc, char** argv) {
           energy = r.best->cost.energyKwh;
         }
         auto t = [](double x) { return x < 0 ? std::optional<double>() : std::optional<double>(x); };
-        csv << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.3f},{},{},{},{}\n", m.path, m.expected, st,
+        // The restrictions the status holds under (ids, docs/plan-format.md), ';'-separated.
+        std::string restricted;
+        for (const auto& x : r.restrictions) restricted += (restricted.empty() ? "" : ";") + x.id;
+        csv << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{:.3f},{},{},{},{},{}\n", m.path, m.expected, st,
                            o.seed, o.model.psiMobile, o.search.timeLimitSeconds, search::toString(r.status), num(cost),
                            num(r.bound), num(r.gap), num(sat), num(saf), num(energy), num(t(e.timeToFirstSeconds)),
-                           num(t(e.timeToBestSeconds)), e.elapsedSeconds, e.nodes, e.fails, e.restarts, verified);
+                           num(t(e.timeToBestSeconds)), e.elapsedSeconds, e.nodes, e.fails, e.restarts, verified, restricted);
         csv.flush();
         rows.push_back({{"mission", m.path}, {"expected", m.expected}, {"strategy", st}, {"seed", o.seed},
                         {"psi_mobile", o.model.psiMobile}, {"time_limit", o.search.timeLimitSeconds},
@@ -150,16 +153,16 @@ int main(int argc, char** argv) {
                         {"saf", saf ? nlohmann::json(*saf) : nlohmann::json()},
                         {"time_first", e.timeToFirstSeconds}, {"time_best", e.timeToBestSeconds},
                         {"elapsed", e.elapsedSeconds}, {"nodes", e.nodes}, {"fails", e.fails},
-                        {"restarts", e.restarts}, {"verified", verified}});
+                        {"restarts", e.restarts}, {"verified", verified}, {"restrictions", restricted}});
         auto f = [](const std::optional<double>& v, const char* spec) {
           return v ? fmt::format(fmt::runtime(spec), *v) : std::string("-");
         };
-        md += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+        md += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
                           m.path, m.expected, st, o.seed, o.model.psiMobile, search::toString(r.status),
                           f(cost, "{:.4f}"), f(r.bound, "{:.4f}"),
                           r.gap ? fmt::format("{:.2f}%", 100 * *r.gap) : std::string("-"), f(saf, "{:.4f}"),
                           f(t(e.timeToFirstSeconds), "{:.2f}"), f(t(e.timeToBestSeconds), "{:.2f}"), e.nodes, e.fails,
-                          e.restarts, verified);
+                          e.restarts, verified, restricted.empty() ? std::string("none") : restricted);
       }
   }
   std::ofstream(outPrefix + ".json") << rows.dump(2) << "\n";

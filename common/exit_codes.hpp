@@ -11,6 +11,11 @@ enum class ExitCode : int {
   BadInput = 2,       ///< malformed or inconsistent input; diagnostics printed
   LimitNoPlan = 3,    ///< limit reached before any plan was found
   InternalError = 4,  ///< a bug: an invariant broke (please report)
+  /// solve: a verified plan, best only among the plans the named restrictions leave (a better plan
+  /// may exist outside them; docs/plan-format.md "Restrictions")
+  RestrictedOptimal = 8,
+  /// solve: no plan within the named restrictions; the mission may still have one
+  RestrictedInfeasible = 9,
 };
 
 }  // namespace redplan

@@ -8,6 +8,7 @@
 
 #include "cp/model/mission_model.hpp"
 #include "cp/model/model_size.hpp"
+#include "cp/model/restrictions.hpp"
 #include "search/branching.hpp"
 
 namespace redplan::search {
@@ -48,8 +49,19 @@ std::string_view toString(SolveStatus s) {
     case SolveStatus::Infeasible: return "infeasible";
     case SolveStatus::LimitReached: return "unknown";
     case SolveStatus::ModelError: return "model-error";
+    case SolveStatus::OptimalUnderRestriction: return "optimal-under-restriction";
+    case SolveStatus::InfeasibleUnderRestriction: return "infeasible-under-restriction";
   }
   return "unknown";
+}
+
+SolveStatus exhaustedStatus(bool plan, const std::vector<cp::SearchRestriction>& restrictions) {
+  switch (cp::exhaustedPlanStatus(plan, !restrictions.empty())) {
+    case cp::PlanStatus::Optimal: return SolveStatus::Optimal;
+    case cp::PlanStatus::OptimalUnderRestriction: return SolveStatus::OptimalUnderRestriction;
+    case cp::PlanStatus::Infeasible: return SolveStatus::Infeasible;
+    default: return SolveStatus::InfeasibleUnderRestriction;
+  }
 }
 
 cp::PlanStatus toPlanStatus(SolveStatus s) {
@@ -57,6 +69,8 @@ cp::PlanStatus toPlanStatus(SolveStatus s) {
     case SolveStatus::Optimal: return cp::PlanStatus::Optimal;
     case SolveStatus::Feasible: return cp::PlanStatus::Feasible;
     case SolveStatus::Infeasible: return cp::PlanStatus::Infeasible;
+    case SolveStatus::OptimalUnderRestriction: return cp::PlanStatus::OptimalUnderRestriction;
+    case SolveStatus::InfeasibleUnderRestriction: return cp::PlanStatus::InfeasibleUnderRestriction;
     default: return cp::PlanStatus::Unknown;
   }
 }
@@ -87,6 +101,7 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
   }
   const auto& instance = *built.instance;
   const double res = instance.options.costResolution;
+  result.restrictions = cp::searchRestrictions(instance);
   result.stats.eMaxKwh = instance.eMaxKwh;
   result.stats.eMaxRule = instance.eMaxRule;
   const SourcePos where{mission->sourceFile(), 0, 0};
@@ -119,7 +134,7 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
   }
   result.stats.modelSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
   if (rootFailed) {
-    result.status = SolveStatus::Infeasible;
+    result.status = exhaustedStatus(false, result.restrictions);
     return result;
   }
   const double rootBound = root.cost().min() / res;
@@ -135,6 +150,8 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
     p.stats = st;
     plan.cost.bound = p.bound;
     plan.cost.gap = p.gap;
+    plan.restrictions = result.restrictions;
+    plan.caps = cp::RedundancyCaps{instance.options.psiMobile, instance.options.psiImmobile};
     fillStatistics(plan, st);
     observer->onPlan(plan, p);
   };
@@ -145,7 +162,7 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
 
   if (run.best) {
     const bool optimal = run.outcome == EngineOutcome::Complete;
-    result.status = optimal ? SolveStatus::Optimal : SolveStatus::Feasible;
+    result.status = optimal ? exhaustedStatus(true, result.restrictions) : SolveStatus::Feasible;
     cp::Plan plan = cp::extractPlan(*run.best);
     // The engine bounds the model's integer cost; the plan's cost is the exact score, equal to it
     // up to 1/costResolution. Report bound and gap against the exact score so that gap 0 means
@@ -154,12 +171,14 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
     result.bound = optimal ? cost : std::min(rootBound, cost);
     result.gap = relativeGap(cost, *result.bound);
     plan.status = toPlanStatus(result.status);
+    plan.restrictions = result.restrictions;
+    plan.caps = cp::RedundancyCaps{instance.options.psiMobile, instance.options.psiImmobile};
     plan.cost.bound = result.bound;
     plan.cost.gap = result.gap;
     fillStatistics(plan, run.stats);
     result.best = std::move(plan);
   } else {
-    result.status = run.outcome == EngineOutcome::Complete ? SolveStatus::Infeasible
+    result.status = run.outcome == EngineOutcome::Complete ? exhaustedStatus(false, result.restrictions)
                                                            : SolveStatus::LimitReached;
     if (result.status == SolveStatus::LimitReached) result.bound = rootBound;
   }

@@ -19,15 +19,23 @@
 
 namespace redplan::search {
 
-/// Outcome of a run (semantics §4).
+/// Outcome of a run (semantics §4; docs/plan-format.md "status"). Optimal and Infeasible are
+/// claims about the mission and appear only when SolveResult::restrictions is empty.
 enum class SolveStatus {
-  Optimal,       ///< search space exhausted; the best plan is optimal under the options
+  Optimal,       ///< every plan within the caps searched; the best plan is optimal for the mission
   Feasible,      ///< stopped (limit or DFS) with a plan
-  Infeasible,    ///< proved that no plan exists
+  Infeasible,    ///< proved that the mission has no plan within the caps
   LimitReached,  ///< stopped without a plan ("unknown")
   ModelError,    ///< the mission could not be modelled; see SolveResult::diagnostics
+  OptimalUnderRestriction,     ///< search exhausted, but only over the plans the restrictions leave
+  InfeasibleUnderRestriction,  ///< no plan within the restrictions; the mission may still have one
 };
-std::string_view toString(SolveStatus s);  ///< "optimal" | "feasible" | "infeasible" | "unknown" | "model-error"
+/// "optimal" | "feasible" | "infeasible" | "unknown" | "model-error" | "optimal-under-restriction" |
+/// "infeasible-under-restriction"
+std::string_view toString(SolveStatus s);
+/// The status of an exhausted search (`plan`: it found one), honest about the restrictions:
+/// Optimal / Infeasible only when `restrictions` is empty.
+SolveStatus exhaustedStatus(bool plan, const std::vector<cp::SearchRestriction>& restrictions);
 /// The plan-file status of a solve status (ModelError has none: Unknown).
 cp::PlanStatus toPlanStatus(SolveStatus s);
 
@@ -57,8 +65,11 @@ struct Stats {
 /// What a run produced.
 struct SolveResult {
   SolveStatus status = SolveStatus::LimitReached;  ///< outcome
-  std::optional<cp::Plan> best;   ///< best plan (status, bound, gap and statistics filled in)
-  std::optional<double> bound;    ///< proved lower bound on the cost (real)
+  std::optional<cp::Plan> best;   ///< best plan (status, bound, gap, restrictions, caps filled in)
+  /// What the search left out of semantics §3 (cp/model/restrictions.hpp); bound and status hold
+  /// only among the plans these leave when non-empty.
+  std::vector<cp::SearchRestriction> restrictions;
+  std::optional<double> bound;    ///< proved lower bound on the cost (real), under the restrictions
   std::optional<double> gap;      ///< (cost - bound) / max(|cost|, 1e-9), when both are known
   Stats stats;                    ///< counters
   Diagnostics diagnostics;        ///< model-building problems (errors only with ModelError)

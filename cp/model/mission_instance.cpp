@@ -12,6 +12,7 @@
 
 #include "cp/mission/mission.hpp"
 #include "cp/model/model_instance.hpp"
+#include "cp/model/timepoint_order.hpp"
 #include "cp/plan/scoring.hpp"
 #include "orgmodel/agent_properties.hpp"
 #include "orgmodel/connectivity.hpp"
@@ -23,57 +24,6 @@ namespace redplan::cp {
 namespace {
 
 constexpr double kPropertyScale = 1000.0;  // property rows are integers in 1/1000 of the unit
-
-/// Layer order: a topological order of the qualitative network (= merged first), ties by index.
-/// Returns false on a cycle through a strict relation.
-bool layerOrderOf(const Mission& m, std::vector<int>& order) {
-  const int n = static_cast<int>(m.timepoints().size());
-  std::vector<int> parent(static_cast<std::size_t>(n));
-  std::iota(parent.begin(), parent.end(), 0);
-  std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
-  for (const auto& r : m.temporalRelations())
-    if (r.kind == TemporalRelationKind::Equal) parent[find(r.lhs.value)] = find(r.rhs.value);
-  std::vector<std::set<int>> succ(static_cast<std::size_t>(n));
-  auto edge = [&](int a, int b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) succ[a].insert(b);
-  };
-  for (const auto& r : m.temporalRelations()) {
-    switch (r.kind) {
-      case TemporalRelationKind::Less:
-      case TemporalRelationKind::LessOrEqual: edge(r.lhs.value, r.rhs.value); break;
-      case TemporalRelationKind::Greater:
-      case TemporalRelationKind::GreaterOrEqual: edge(r.rhs.value, r.lhs.value); break;
-      default: break;
-    }
-  }
-  for (const auto& d : m.durations()) edge(d.from.value, d.to.value);
-  for (const auto& r : m.requirements()) edge(r.from.value, r.to.value);
-  std::vector<int> indeg(static_cast<std::size_t>(n), 0);
-  for (int a = 0; a < n; ++a)
-    if (find(a) == a)
-      for (int b : succ[a]) ++indeg[b];
-  std::set<int> ready;
-  for (int a = 0; a < n; ++a)
-    if (find(a) == a && indeg[a] == 0) ready.insert(a);
-  std::vector<int> classes;
-  while (!ready.empty()) {
-    const int a = *ready.begin();
-    ready.erase(ready.begin());
-    classes.push_back(a);
-    for (int b : succ[a])
-      if (--indeg[b] == 0) ready.insert(b);
-  }
-  int roots = 0;
-  for (int a = 0; a < n; ++a) roots += find(a) == a ? 1 : 0;
-  if (static_cast<int>(classes.size()) != roots) return false;
-  order.clear();
-  for (int c : classes)
-    for (int a = 0; a < n; ++a)
-      if (find(a) == c) order.push_back(a);
-  return true;
-}
 
 }  // namespace
 
@@ -173,10 +123,6 @@ ModelInstanceResult buildModelInstance(std::shared_ptr<const Mission> mission, c
   }
   // Time.
   for (const auto& t : m.timepoints()) in.timepoints.push_back(t.name);
-  if (!layerOrderOf(m, in.layerOrder)) {
-    result.diagnostics.error({m.sourceFile(), 0, 0}, "the qualitative temporal network has a cycle through a strict relation");
-    return result;
-  }
   for (const auto& r : m.temporalRelations()) {
     using K = ModelRelation::Kind;
     switch (r.kind) {
@@ -289,6 +235,14 @@ ModelInstanceResult buildModelInstance(std::shared_ptr<const Mission> mission, c
       in.constraints.push_back(std::move(c));
     }
   }
+  // Layer order: the first linear extension of the qualitative network (equal classes merged,
+  // ties by index); a cycle of `<=` makes its timepoints one class, only a strict one is an error.
+  const TimepointOrder order = timepointOrderOf(in);
+  if (order.strictCycle) {
+    result.diagnostics.error({m.sourceFile(), 0, 0}, "the qualitative temporal network has a cycle through a strict relation");
+    return result;
+  }
+  in.layerOrder = order.layerOrder(order.firstExtension());
   in.eMaxKwh = eMaxKwh(m, options.semantics);
   in.eMaxRule = options.semantics.eMaxKwh ? "given by the user" : "derived by the rule of cp/plan/scoring.hpp";
   result.instance = finalizeInstance(std::move(in));

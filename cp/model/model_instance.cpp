@@ -25,6 +25,17 @@ int ModelInstance::travelSeconds(int type, int a, int b) const {
   return static_cast<int>(std::min(std::ceil(s - 1e-9), static_cast<double>(std::numeric_limits<int>::max() / 4)));
 }
 
+int ModelInstance::slowestCrossingSeconds() const {
+  int crossing = 0;
+  for (std::size_t t = 0; t < types.size(); ++t) {
+    if (!types[t].mobile) continue;
+    for (std::size_t a = 0; a < locations.size(); ++a)
+      for (std::size_t b = 0; b < locations.size(); ++b)
+        crossing = std::max(crossing, travelSeconds(static_cast<int>(t), static_cast<int>(a), static_cast<int>(b)));
+  }
+  return crossing;
+}
+
 std::vector<int> ModelInstance::agentsPerType() const {
   std::vector<int> n(types.size(), 0);
   for (const auto& a : agents) ++n[static_cast<std::size_t>(a.type)];
@@ -42,7 +53,7 @@ namespace {
 /// single decrement stays valid. Counts beyond max(min, saturation) are never needed in a minimal
 /// vector, so the enumeration box is capped there.
 std::vector<std::vector<int>> minimalCompositions(const ModelRequirement& req, const std::vector<int>& available,
-                                                  std::size_t cap) {
+                                                  std::size_t cap, bool& truncated) {
   const std::size_t T = available.size();
   std::vector<int> lo(T), hi(T);
   for (std::size_t t = 0; t < T; ++t) {
@@ -65,7 +76,10 @@ std::vector<std::vector<int>> minimalCompositions(const ModelRequirement& req, c
   std::vector<int> n = lo;
   std::size_t visited = 0;
   std::function<void(std::size_t)> rec = [&](std::size_t t) {
-    if (out.size() >= cap || visited > cap * 50) return;
+    if (out.size() >= cap || visited > cap * 50) {
+      truncated = true;
+      return;
+    }
     if (t == T) {
       ++visited;
       if (!valid(n)) return;
@@ -98,7 +112,7 @@ std::shared_ptr<const ModelInstance> finalizeInstance(ModelInstance in) {
     if (r.maxCount.size() < in.types.size()) r.maxCount.resize(in.types.size(), std::numeric_limits<int>::max() / 4);
     for (auto& row : r.rows) row.coef.resize(in.types.size(), 0);
     for (auto& f : r.reliability) f.perType.resize(in.types.size(), 0);
-    if (r.compositions.empty()) r.compositions = minimalCompositions(r, available, 20000);
+    if (r.compositions.empty()) r.compositions = minimalCompositions(r, available, 20000, r.compositionsTruncated);
   }
   if (in.layerOrder.empty())
     for (std::size_t t = 0; t < in.timepoints.size(); ++t) in.layerOrder.push_back(static_cast<int>(t));
@@ -107,14 +121,7 @@ std::shared_ptr<const ModelInstance> finalizeInstance(ModelInstance in) {
   if (in.horizonMax <= 0) {
     // Every gap needs at most the slowest crossing plus the largest reconfiguration plus one
     // min-activity; minimum durations add on top (docs/model.md, "Horizon").
-    double crossing = 0.0;
-    for (std::size_t t = 0; t < in.types.size(); ++t) {
-      if (!in.types[t].mobile) continue;
-      for (std::size_t a = 0; a < in.locations.size(); ++a)
-        for (std::size_t b = 0; b < in.locations.size(); ++b)
-          crossing = std::max(crossing, static_cast<double>(in.travelSeconds(static_cast<int>(t), static_cast<int>(a),
-                                                                             static_cast<int>(b))));
-    }
+    const double crossing = in.slowestCrossingSeconds();
     const double n = static_cast<double>(in.agents.size());
     const double rho = (in.options.semantics.rhoCoalitionSeconds() + in.options.semantics.rhoAgentSeconds()) * n;
     const double activity = std::max(1.0, in.options.semantics.minActivitySeconds);

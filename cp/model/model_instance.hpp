@@ -66,6 +66,7 @@ struct ModelRequirement {
   /// Admissible compositions: minimal type-count vectors providing the rows, lifted to minCount,
   /// filtered by maxCount; the chosen composition variable ranges over these.
   std::vector<std::vector<int>> compositions;
+  bool compositionsTruncated = false;  ///< the enumeration stopped at its cap (a named restriction)
   std::vector<ReliabilityTerm> reliability;  ///< factors of R(A_s, F_s and named types)
 };
 
@@ -121,6 +122,8 @@ struct ModelInstance {
   /// Travel time [s] of agent type t from a to b on its own, rounded up; 0 if a == b;
   /// a large value if t is immobile.
   [[nodiscard]] int travelSeconds(int type, int a, int b) const;
+  /// The longest travelSeconds of any mobile type between any two locations (0 without one).
+  [[nodiscard]] int slowestCrossingSeconds() const;
   /// Number of agents of each type.
   [[nodiscard]] std::vector<int> agentsPerType() const;
   /// R(A,F) for a composition (type counts) of requirement r over [ts, te] seconds.

@@ -20,15 +20,39 @@ namespace redplan::cp {
 /// Version of the plan file format written by this build (docs/plan-format.md, "format_version").
 inline constexpr int kPlanFormatVersion = 1;
 
-/// Outcome of a run (semantics §4).
+/// Outcome of a run (semantics §4, docs/plan-format.md "status"). `optimal` and `infeasible` are
+/// claims about the mission; the `-under-restriction` forms are the same search outcome when the
+/// search did not cover every plan semantics §3 allows (Plan::restrictions names what it left out).
 enum class PlanStatus {
-  Optimal,     ///< search space exhausted under the options; the plan is optimal
-  Feasible,    ///< a limit was reached with a plan
-  Infeasible,  ///< proved that no plan exists (the plan carries no assignment)
+  Optimal,     ///< every plan within the caps searched; the plan is optimal for the mission
+  Feasible,    ///< a limit was reached with a plan (no claim beyond its validity)
+  Infeasible,  ///< proved that the mission has no plan within the caps (the plan carries no assignment)
   Unknown,     ///< a limit was reached without a plan
+  OptimalUnderRestriction,     ///< best among the plans the restrictions leave; a better plan may exist
+  InfeasibleUnderRestriction,  ///< no plan within the restrictions; the mission may still have one
 };
 std::string_view toString(PlanStatus s);                    ///< "optimal" | "feasible" | ...
 std::optional<PlanStatus> parsePlanStatus(std::string_view s);  ///< inverse of toString
+/// The status of an exhausted search (`plan`: it found one): Optimal / Infeasible only when the
+/// search worked under no restriction.
+PlanStatus exhaustedPlanStatus(bool plan, bool restricted);
+/// True for the statuses whose file carries no plan (infeasible, unknown, infeasible-under-restriction).
+bool carriesNoPlan(PlanStatus s);
+
+/// A part of the plans semantics §3 allows that the producing search did not cover (e.g. "at most
+/// one leg per agent between consecutive timepoints"). A status is a claim about the mission only
+/// when the producer lists none.
+struct SearchRestriction {
+  std::string id;    ///< stable name, e.g. "one-leg-per-gap", "timepoint-order" (docs/plan-format.md)
+  std::string text;  ///< what was left out, for people
+};
+
+/// The redundancy caps psi_m / psi_notm a run used (semantics §3: the user's parameters, not a
+/// restriction: `optimal` means optimal among the plans within them).
+struct RedundancyCaps {
+  int psiMobile = 0;    ///< extra mobile agents per requirement beyond a minimal composition
+  int psiImmobile = 0;  ///< extra immobile agents per requirement
+};
 
 /// The scored objectives (semantics §4) as the producer computed them.
 struct PlanCost {
@@ -106,6 +130,9 @@ struct Plan {
   std::vector<AgentRoute> agents;             ///< every agent taking part (others may be omitted)
   std::vector<Leg> legs;                      ///< every movement of every agent
   SolverStatistics statistics;                ///< search statistics
+  /// What the producing search left out; empty: the status is a claim about the mission.
+  std::vector<SearchRestriction> restrictions;
+  std::optional<RedundancyCaps> caps;         ///< the psi caps of the producing run (solver plans)
 
   /// Time of a timepoint by name, if present.
   [[nodiscard]] std::optional<double> timeOf(std::string_view timepoint) const;

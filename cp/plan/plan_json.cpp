@@ -200,6 +200,12 @@ std::string planToJson(const Plan& plan) {
   j["mission"] = plan.missionFile;
   j["options"] = optionsToJson(plan.options);
   j["status"] = std::string(toString(plan.status));
+  // What the producing search left out (docs/plan-format.md "restrictions"): always written by
+  // this build, so that a reader can tell "none" from "not stated".
+  Json restrictions = Json::array();
+  for (const auto& x : plan.restrictions) restrictions.push_back(Json{{"id", x.id}, {"text", x.text}});
+  j["restrictions"] = restrictions;
+  if (plan.caps) j["caps"] = Json{{"psi_mobile", plan.caps->psiMobile}, {"psi_immobile", plan.caps->psiImmobile}};
   if (plan.costReported) j["cost"] = Json{{"cost", plan.cost.cost},           {"sat", plan.cost.sat},
                    {"saf", plan.cost.saf},             {"energy_kwh", plan.cost.energyKwh},
                    {"e_max_kwh", plan.cost.eMaxKwh},   {"bound", optionalNumber(plan.cost.bound)},
@@ -282,8 +288,21 @@ std::optional<Plan> planFromJson(const std::string& text, const std::string& sou
     if (auto st = parsePlanStatus(s)) {
       plan.status = *st;
     } else {
-      r.fail("/status", fmt::format("unknown status '{}' (optimal|feasible|infeasible|unknown)", s));
+      r.fail("/status", fmt::format("unknown status '{}' (optimal|feasible|infeasible|unknown|"
+                                    "optimal-under-restriction|infeasible-under-restriction)", s));
     }
+  }
+  if (const Json* a = r.array(j, "", "restrictions", false)) {
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const std::string w = fmt::format("/restrictions/{}", i);
+      plan.restrictions.push_back({r.string((*a)[i], w, "id", true), r.string((*a)[i], w, "text", false)});
+    }
+  }
+  if (const Json* c = r.member(j, "", "caps", false)) {
+    RedundancyCaps caps;
+    caps.psiMobile = static_cast<int>(r.number(*c, "/caps", "psi_mobile", true));
+    caps.psiImmobile = static_cast<int>(r.number(*c, "/caps", "psi_immobile", true));
+    plan.caps = caps;
   }
   plan.costReported = false;
   if (const Json* c = r.member(j, "", "cost", false)) {

@@ -232,7 +232,7 @@ VerificationReport verifyPlan(const Mission& mission, const Plan& plan, const Se
   detail::VerifyContext ctx{mission, plan, options, PlanIndex(mission, plan), report.violations};
   detail::checkNames(ctx);
   report.score = scorePlan(mission, plan, options);
-  if (plan.status == PlanStatus::Infeasible || plan.status == PlanStatus::Unknown) return report;
+  if (carriesNoPlan(plan.status)) return report;
   detail::checkTimes(ctx);
   detail::checkAssignments(ctx);
   detail::checkRoutes(ctx);

@@ -85,8 +85,10 @@ TEST_CASE("corpus answers: every corpus mission file gets a plan, a proof of inf
     const auto a = run("solve \"" + f.string() + "\" --time-limit " + std::to_string(kLimit) + " --out " + plan.string());
     INFO("exit " << a.code << ", stderr:\n" << a.err);
     REQUIRE(a.code >= 0);
-    REQUIRE(a.code <= 3);  // 4 would be an internal error, -1 a signal
-    ++counts[a.code];
+    // 4 would be an internal error, -1 a signal; 8 / 9 are the restricted forms of 0 / 1
+    REQUIRE((a.code <= 3 || a.code == 8 || a.code == 9));
+    const int kind = a.code == 8 ? 0 : a.code == 9 ? 1 : a.code;
+    ++counts[kind];
     // limit plus model loading; a hang or a model that ignores the limit would blow this up
     CHECK(a.seconds < kLimit + 20.0);
     if (a.code == 2) {
@@ -98,12 +100,20 @@ TEST_CASE("corpus answers: every corpus mission file gets a plan, a proof of inf
     std::ifstream in(plan);
     const auto j = nlohmann::json::parse(in);
     const std::string status = j.at("status");
+    // optimal / infeasible only without restrictions, and the exit code says which
+    CHECK((j.at("restrictions").empty() || (status != "optimal" && status != "infeasible")));
     if (a.code == 0) {
       CHECK((status == "optimal" || status == "feasible"));
       const auto v = run("verify -q \"" + f.string() + "\" " + plan.string());
       CHECK(v.code == 0);
+    } else if (a.code == 8) {
+      CHECK(status == "optimal-under-restriction");
+      const auto v = run("verify -q \"" + f.string() + "\" " + plan.string());
+      CHECK(v.code == 0);
     } else if (a.code == 1) {
       CHECK(status == "infeasible");
+    } else if (a.code == 9) {
+      CHECK(status == "infeasible-under-restriction");
     } else {
       CHECK(status == "unknown");
     }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// End-to-end tests of `redplan solve`: exit codes 0 / 1 / 2 / 3, the plan file (top-level status,
-// accepted by `redplan verify`), no output file on bad input, config files and --print-options.
+// End-to-end tests of `redplan solve`: exit codes 0 / 1 / 2 / 3 / 8 / 9, the plan file (top-level
+// status, restrictions and caps, accepted by `redplan verify`), no output file on bad input, config
+// files and --print-options.
 #include <doctest/doctest.h>
 
 #include <cstdio>
@@ -47,6 +48,9 @@ Run runRedplan(const std::string& args) {
 
 std::string tiny(const std::string& f) { return (kMissionsDir / "tiny" / f).string(); }
 
+/// Exit codes of a run that wrote a plan: 0 (optimal or feasible) or 8 (optimal under restriction).
+bool wrotePlan(int code) { return code == 0 || code == 8; }
+
 fs::path tempFile(const std::string& name) {
   fs::path p = fs::temp_directory_path() / ("redplan_solve_cli_" + std::to_string(getpid()) + "_" + name);
   fs::remove(p);
@@ -61,40 +65,83 @@ nlohmann::json readJson(const fs::path& p) {
 }  // namespace
 
 TEST_SUITE("app") {
-TEST_CASE("solve cli: a solvable mission exits 0 with an optimal plan that verify accepts") {
+TEST_CASE("solve cli: a mission the layered model covers exactly exits 0, status optimal, no restriction") {
+  // One location: no plan has a leg (stationary lemma), and the order is total.
+  const fs::path plan = tempFile("stationary.json");
+  Run r = runRedplan("solve " + tiny("stationary-watch.xml") + " --time-limit 30 --out " + plan.string());
+  CHECK(r.code == 0);
+  CHECK(r.out.find("status: optimal\n") != std::string::npos);
+  CHECK(r.out.find("restrictions: none") != std::string::npos);
+  CHECK(r.out.find("caps: psi_mobile 0, psi_immobile 0") != std::string::npos);
+  REQUIRE(fs::exists(plan));
+  const auto j = readJson(plan);
+  CHECK(j["status"] == "optimal");
+  CHECK(j["restrictions"].empty());
+  CHECK(j["caps"]["psi_mobile"] == 0);
+  Run v = runRedplan("verify " + tiny("stationary-watch.xml") + " " + plan.string());
+  CHECK(v.code == 0);
+}
+
+TEST_CASE("solve cli: a mission with moves exits 8, status optimal-under-restriction, the restriction named") {
   const fs::path plan = tempFile("one.json");
   Run r = runRedplan("solve " + tiny("one-rover-one-payload.xml") + " --time-limit 30 --out " + plan.string());
-  CHECK(r.code == 0);
-  CHECK(r.out.find("status: optimal") != std::string::npos);
+  CHECK(r.code == 8);
+  CHECK(r.out.find("status: optimal-under-restriction\n") != std::string::npos);
+  CHECK(r.out.find("status: optimal\n") == std::string::npos);
+  CHECK(r.out.find("  one-leg-per-gap: at most one leg per agent") != std::string::npos);
+  CHECK(r.out.find("(under the restrictions)") != std::string::npos);
   REQUIRE(fs::exists(plan));
-  CHECK(readJson(plan)["status"] == "optimal");
+  const auto j = readJson(plan);
+  CHECK(j["status"] == "optimal-under-restriction");
+  REQUIRE(j["restrictions"].size() >= 1);
+  CHECK(j["restrictions"][0]["id"] == "one-leg-per-gap");
   Run v = runRedplan("verify " + tiny("one-rover-one-payload.xml") + " " + plan.string());
   CHECK(v.code == 0);
+  Run js = runRedplan("solve " + tiny("one-rover-one-payload.xml") + " --time-limit 30 --json");
+  CHECK(js.code == 8);
+  const auto s = nlohmann::json::parse(js.out);
+  CHECK(s["status"] == "optimal-under-restriction");
+  CHECK(s["bound_under_restriction"] == true);
+  CHECK(s["restrictions"][0]["id"] == "one-leg-per-gap");
 }
 
 TEST_CASE("solve cli: the flow check's counters are in --json and the summary, zero when it is off") {
   // The payload must ride: the exact flow check runs at least once on the leaf.
   Run on = runRedplan("solve " + tiny("one-rover-one-payload.xml") + " --time-limit 30 --json");
-  REQUIRE(on.code == 0);
+  REQUIRE(wrotePlan(on.code));
   const auto j = nlohmann::json::parse(on.out);
   CHECK(j["flow"]["checks"].get<long>() >= 1);
   CHECK(j["flow"]["lp_checks"] == 0);
   Run off = runRedplan("solve " + tiny("one-rover-one-payload.xml") + " --time-limit 30 --model.flow-check off --json");
-  REQUIRE(off.code == 0);
+  REQUIRE(wrotePlan(off.code));
   CHECK(nlohmann::json::parse(off.out)["flow"]["checks"] == 0);
   Run text = runRedplan("solve " + tiny("one-rover-one-payload.xml") + " --time-limit 30");
   CHECK(text.out.find("\nflow: ") != std::string::npos);
 }
 
 TEST_CASE("solve cli: a proved infeasible mission exits 1 and writes status infeasible") {
+  // Nothing is mobile: no plan has a leg, so the layered model is exact (stationary lemma).
   const fs::path plan = tempFile("infeasible.json");
-  Run r = runRedplan("solve " + tiny("infeasible-in-time.xml") + " --time-limit 30 --json --out " + plan.string());
+  Run r = runRedplan("solve " + tiny("no-carrier.xml") + " --time-limit 30 --json --out " + plan.string());
   CHECK(r.code == 1);
   auto j = nlohmann::json::parse(r.out);
   CHECK(j["status"] == "infeasible");
+  CHECK(j["restrictions"].empty());
   CHECK(j["plan"].is_null());
   REQUIRE(fs::exists(plan));
   CHECK(readJson(plan)["status"] == "infeasible");
+}
+
+TEST_CASE("solve cli: no plan within the model's restrictions exits 9, never 'infeasible'") {
+  const fs::path plan = tempFile("restricted_infeasible.json");
+  Run r = runRedplan("solve " + tiny("infeasible-in-time.xml") + " --time-limit 30 --json --out " + plan.string());
+  CHECK(r.code == 9);
+  auto j = nlohmann::json::parse(r.out);
+  CHECK(j["status"] == "infeasible-under-restriction");
+  CHECK(j["restrictions"][0]["id"] == "one-leg-per-gap");
+  REQUIRE(fs::exists(plan));
+  CHECK(readJson(plan)["status"] == "infeasible-under-restriction");
+  CHECK(readJson(plan)["restrictions"].size() == j["restrictions"].size());
 }
 
 TEST_CASE("solve cli: a limit without a plan exits 3 with status unknown") {
@@ -106,8 +153,8 @@ TEST_CASE("solve cli: a limit without a plan exits 3 with status unknown") {
     CHECK(r.code == 3);
     CHECK(readJson(plan)["status"] == "unknown");
   } else {
-    CHECK(j["status"] == "feasible");
-    CHECK(r.code == 0);
+    CHECK((j["status"] == "feasible" || j["status"] == "optimal-under-restriction"));
+    CHECK(wrotePlan(r.code));
   }
 }
 
@@ -125,7 +172,7 @@ TEST_CASE("solve cli: a model above model.max-size is not posted: exit 3, status
   CHECK(ss.str().find("model.max-size = 50") != std::string::npos);
   // the same mission under the limit is solved
   Run ok = runRedplan("solve " + tiny("relay-three-sites.xml") + " --model.max-size 55 --time-limit 1 --json");
-  CHECK(ok.code == 0);
+  CHECK(wrotePlan(ok.code));
 }
 
 TEST_CASE("solve cli: a mission without requirements has nothing to plan: exit 2 with a message") {
@@ -175,11 +222,11 @@ TEST_CASE("solve cli: --print-options output is a config file that gives the sam
   const fs::path cfg = tempFile("options.toml");
   Run a = runRedplan("solve " + tiny("one-rover-one-payload.xml") +
                   " --print-options --strategy rbs-luby --psi-mobile 1 --seed 9 --weights 1,-50,-5 --json");
-  REQUIRE(a.code == 0);
+  REQUIRE(wrotePlan(a.code));
   const std::string printed = a.out.substr(0, a.out.find("\n{"));
   std::ofstream(cfg) << printed;
   Run b = runRedplan("solve " + tiny("one-rover-one-payload.xml") + " --config " + cfg.string() + " --print-options --json");
-  REQUIRE(b.code == 0);
+  REQUIRE(wrotePlan(b.code));
   CHECK(b.out.substr(0, b.out.find("\n{")) == printed);
   CHECK(printed.find("strategy = \"rbs-luby\"") != std::string::npos);
   CHECK(printed.find("beta = -50.0") != std::string::npos);
@@ -191,7 +238,7 @@ TEST_CASE("solve cli: an upstream TemPl configuration sets psi and threads") {
                         "<role-usage><mobile><bounded>true</bounded><bound-offset>2</bound-offset></mobile></role-usage>"
                         "<lp><solver>CLP_SOLVER</solver></lp></options></search></TransportNetwork></templ-configuration>";
   Run r = runRedplan("solve " + tiny("one-rover-one-payload.xml") + " --config " + cfg.string() + " --print-options");
-  CHECK(r.code == 0);
+  CHECK(wrotePlan(r.code));
   CHECK(r.out.find("psi-mobile = 2") != std::string::npos);
 }
 }

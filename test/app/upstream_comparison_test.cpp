@@ -113,10 +113,12 @@ TEST_CASE("upstream comparison: redplan's verified cost is at most every stored 
                        quoted(rplan));
     const std::string status = nlohmann::json::parse(s.out).at("status").get<std::string>();
     CAPTURE(status);
-    const bool infeasible = status == "infeasible";
+    // Without a plan (exhausted, with or without the model's restrictions) an upstream plan must
+    // not be valid either: upstream keeps one leg per slot too.
+    const bool infeasible = status == "infeasible" || status == "infeasible-under-restriction";
     double rcost = 0.0;
     if (!infeasible) {
-      REQUIRE(s.code == 0);
+      REQUIRE((s.code == 0 || s.code == 8));
       Run v = runRedplan("verify -q --upstream-compatible " + quoted(mission) + " " + quoted(rplan));
       REQUIRE(v.code == 0);
       rcost = scoreOf(mission, rplan);

@@ -47,12 +47,13 @@ TEST_CASE("solve corpus: solvable missions give verified plans, infeasible ones 
     }
     if (expected == "infeasible") {
       ++infeasible;
-      CHECK((r.status == search::SolveStatus::Infeasible));
+      // Infeasible as the corpus README says, and never claimed beyond the model's restrictions.
+      CHECK((r.status == search::exhaustedStatus(false, r.restrictions)));
       continue;
     }
     ++solvable;
     REQUIRE(r.best);
-    CHECK((r.status == search::SolveStatus::Optimal || r.status == search::SolveStatus::Feasible));
+    CHECK((r.status == search::exhaustedStatus(true, r.restrictions) || r.status == search::SolveStatus::Feasible));
     auto report = cp::verifyPlan(*loaded.mission, *r.best, r.best->options);
     std::string all;
     for (const auto& v : report.violations) all += std::string(cp::toString(v.kind)) + ": " + v.message + "\n";

@@ -75,11 +75,12 @@ TEST_CASE("enumeration: the proved optimum equals the exhaustive optimum on gene
                (solved.best ? std::to_string(solved.best->cost.cost) : std::string(search::toString(solved.status))) + "\n";
     if (!reference.optimum) {
       ++infeasible;
-      CHECK((solved.status == search::SolveStatus::Infeasible));
+      // The enumerator covers one leg per slot only: the solver must not claim more than that.
+      CHECK((solved.status == search::exhaustedStatus(false, solved.restrictions)));
       CHECK_FALSE(solved.best);
       for (const auto& [name, other] : others) {
         INFO("flow-check ", std::string(name));
-        CHECK((other.status == search::SolveStatus::Infeasible));
+        CHECK((other.status == search::exhaustedStatus(false, other.restrictions)));
       }
       continue;
     }
@@ -87,7 +88,7 @@ TEST_CASE("enumeration: the proved optimum equals the exhaustive optimum on gene
     // The enumerator's own plan is valid and scored as it says.
     REQUIRE(reference.best);
     CHECK(cp::verifyPlan(mission, *reference.best, reference.best->options).valid());
-    REQUIRE((solved.status == search::SolveStatus::Optimal));
+    REQUIRE((solved.status == search::exhaustedStatus(true, solved.restrictions)));
     REQUIRE(solved.best);
     CHECK((solved.best->options.legPolicy == cp::LegPolicy::OnePerTimepointSlot));
     const auto report = cp::verifyPlan(mission, *solved.best, solved.best->options);
@@ -97,7 +98,7 @@ TEST_CASE("enumeration: the proved optimum equals the exhaustive optimum on gene
     CHECK(std::abs(solved.best->cost.cost - *reference.optimum) <= 1e-4);
     for (const auto& [name, other] : others) {
       INFO("flow-check ", std::string(name));
-      REQUIRE((other.status == search::SolveStatus::Optimal));
+      REQUIRE((other.status == search::exhaustedStatus(true, other.restrictions)));
       REQUIRE(other.best);
       const auto otherReport = cp::verifyPlan(mission, *other.best, other.best->options);
       INFO(violations(otherReport));

@@ -45,7 +45,7 @@ void checkMission(const std::filesystem::path& file, bool solvable) {
     const auto r = search::solve(mission, o);
     INFO(r.diagnostics.format());
     if (!solvable) {
-      CHECK((r.status == search::SolveStatus::Infeasible));
+      CHECK((r.status == search::exhaustedStatus(false, r.restrictions)));
       continue;
     }
     REQUIRE(r.best);
@@ -68,14 +68,14 @@ TEST_CASE("flow check: tiny missions give verified plans or are proved infeasibl
     checkMission(dir / (std::string(m) + ".xml"), false);
 }
 
-TEST_CASE("flow check: carriers-too-few is infeasible with the flow check on") {
+TEST_CASE("flow check: carriers-too-few has no plan within the model's restrictions with the flow check on") {
   const auto mission = load(test::kMissionsDir / "tiny" / "carriers-too-few.xml");
   for (cp::FlowCheck mode : {cp::FlowCheck::Leaves, cp::FlowCheck::Lp}) {
     search::PlannerOptions o;
     o.model.flowCheck = mode;
     o.search.timeLimitSeconds = 10;
     const auto r = search::solve(mission, o);
-    CHECK((r.status == search::SolveStatus::Infeasible));
+    CHECK((r.status == search::SolveStatus::InfeasibleUnderRestriction));
     CHECK_FALSE(r.best);
   }
 }
@@ -105,7 +105,7 @@ TEST_CASE("flow check: where the check prunes, every mode and nogoods on or off 
       o.model.flowCheck = mode;
       o.model.flowNogoods = nogoods;
       const auto r = search::solve(mission, o);
-      REQUIRE((r.status == search::SolveStatus::Optimal));
+      REQUIRE((r.status == search::exhaustedStatus(true, r.restrictions)));
       REQUIRE(r.best);
       CHECK(cp::verifyPlan(*mission, *r.best, r.best->options).valid());
       if (!optimum) optimum = r.best->cost.cost;

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// search::solve on the bundled tiny missions with every strategy: solvable ones end Optimal with a
-// plan the independent verifier accepts (and every improving plan on the way is valid too),
-// infeasible ones are proved Infeasible; a run repeats from its seed; ψ_m = 1 never lowers safety.
+// search::solve on the bundled tiny missions with every strategy: solvable ones end with an
+// exhausted search and a plan the independent verifier accepts (and every improving plan on the
+// way is valid too), infeasible ones end without a plan; both report the restrictions they worked
+// under and say optimal / infeasible only without one; a run repeats from its seed; ψ_m = 1 never
+// lowers safety.
 #include <doctest/doctest.h>
 
 #include <utility>
@@ -68,7 +70,13 @@ const Strategy kStrategies[] = {Strategy::Bab, Strategy::RbsLuby, Strategy::RbsG
 }  // namespace
 
 TEST_SUITE("search") {
-TEST_CASE("solve: solvable tiny missions end optimal with verified plans under every strategy") {
+bool names(const SolveResult& r, const std::string& id) {
+  for (const auto& x : r.restrictions)
+    if (x.id == id) return true;
+  return false;
+}
+
+TEST_CASE("solve: solvable tiny missions end optimal under the named leg restriction, verified, under every strategy") {
   for (std::string file : {"one-rover-one-payload.xml", "two-sites-two-payloads.xml", "two-rovers-image.xml"}) {
     auto mission = loadTiny(file);
     std::optional<double> optimum;
@@ -79,8 +87,13 @@ TEST_CASE("solve: solvable tiny missions end optimal with verified plans under e
       auto r = solve(mission, optionsFor(st), &obs);
       INFO(r.diagnostics.format());
       REQUIRE(r.best);
-      CHECK((r.status == SolveStatus::Optimal));
-      CHECK((r.best->status == cp::PlanStatus::Optimal));
+      // Agents move in these missions: one leg per gap is not proved w.l.o.g., so no `optimal`.
+      CHECK(names(r, "one-leg-per-gap"));
+      CHECK((r.status == SolveStatus::OptimalUnderRestriction));
+      CHECK((r.best->status == cp::PlanStatus::OptimalUnderRestriction));
+      CHECK(r.best->restrictions.size() == r.restrictions.size());
+      REQUIRE(r.best->caps);
+      CHECK(r.best->caps->psiMobile == 0);
       auto report = cp::verifyPlan(*mission, *r.best, r.best->options);
       INFO(violations(report));
       CHECK(report.valid());
@@ -97,16 +110,28 @@ TEST_CASE("solve: solvable tiny missions end optimal with verified plans under e
   }
 }
 
-TEST_CASE("solve: infeasible tiny missions are proved infeasible") {
-  for (std::string file : {"carriers-too-few.xml", "no-carrier.xml", "infeasible-in-time.xml"}) {
+TEST_CASE("solve: infeasible tiny missions say infeasible only where the model is exact") {
+  // no-carrier: nothing is mobile, so no plan has a leg (stationary lemma): exact. The others
+  // need moves, and the layered model's one leg per gap is a named restriction there.
+  for (auto [file, exact] : {std::pair{std::string("carriers-too-few.xml"), false}, std::pair{std::string("no-carrier.xml"), true},
+                             std::pair{std::string("infeasible-in-time.xml"), false}}) {
     auto mission = loadTiny(file);
     for (Strategy st : kStrategies) {
       INFO(file, " ", std::string(toString(st)));
       auto r = solve(mission, optionsFor(st));
       CHECK_FALSE(r.best);
-      CHECK((r.status == SolveStatus::Infeasible));
+      CHECK(r.restrictions.empty() == exact);
+      CHECK((r.status == (exact ? SolveStatus::Infeasible : SolveStatus::InfeasibleUnderRestriction)));
     }
   }
+}
+
+TEST_CASE("solve: the ferry mission is never called infeasible (two trips in one gap are outside the model)") {
+  auto mission = loadTiny("ferry-three-basecamps.xml");
+  auto r = solve(mission, optionsFor(Strategy::Bab));
+  CHECK(names(r, "one-leg-per-gap"));
+  CHECK((r.status != SolveStatus::Infeasible));
+  CHECK((r.status != SolveStatus::Optimal));
 }
 
 TEST_CASE("solve: DFS and a short limit give verified plans reported as feasible") {
@@ -165,7 +190,7 @@ TEST_CASE("solve: psi-mobile 1 and 2 reach safety at least as high as psi-mobile
     o.model.psiMobile = psi;
     auto r = solve(mission, o);
     REQUIRE(r.best);
-    CHECK((r.status == SolveStatus::Optimal));
+    CHECK((r.status == exhaustedStatus(true, r.restrictions)));
     if (psi == 0) saf0 = r.best->cost.saf;
     CHECK(r.best->cost.saf >= saf0 - 1e-9);
   }

@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The restrictions of the layered model and the lemmas that remove them (restrictions.hpp,
+// docs/model.md "Exactness").
+#include "cp/model/restrictions.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "cp/model/timepoint_order.hpp"
+
+namespace redplan::cp {
+namespace {
+
+/// Can an agent of type t serve requirement r at all: the type is allowed and either some minimal
+/// composition uses it or the psi cap of its kind admits an extra one.
+bool canServe(const ModelInstance& in, int t, const ModelRequirement& r) {
+  const auto ti = static_cast<std::size_t>(t);
+  if (r.maxCount[ti] <= 0) return false;
+  const int psi = in.types[ti].mobile ? in.options.psiMobile : in.options.psiImmobile;
+  if (psi > 0) return true;
+  return std::any_of(r.compositions.begin(), r.compositions.end(), [&](const std::vector<int>& c) { return c[ti] > 0; });
+}
+
+/// Failure models whose hazard never decreases: constant, exponential, Weibull with beta >= 1.
+/// Then an interval that starts no later and lasts no longer survives at least as well.
+bool hazardNonDecreasing(const ModelInstance& in) {
+  for (const auto& r : in.requirements)
+    for (const auto& f : r.reliability) {
+      const bool known = f.failureKind >= 0 && f.failureKind <= 2;
+      if (!known || (f.failureKind == 2 && f.beta < 1.0)) return false;
+    }
+  return true;
+}
+
+}  // namespace
+
+bool stationaryLemmaHolds(const ModelInstance& in) {
+  // Nothing mobile: every leg needs a mobile carrier, so no valid plan has one.
+  const bool anyMobile = std::any_of(in.agents.begin(), in.agents.end(),
+                                     [&](const ModelAgent& a) { return in.types[static_cast<std::size_t>(a.type)].mobile; });
+  if (!anyMobile) return true;
+  if (in.options.semantics.alpha < 0) return false;  // a pointless move would then pay (E rewarded)
+  for (const auto& c : in.constraints)
+    if (c.kind == ModelCardinalityConstraint::Kind::MinAccess && c.value > 0) return false;
+  for (const auto& a : in.agents)
+    for (const auto& r : in.requirements)
+      if (!r.start && r.location != a.start && canServe(in, a.type, r)) return false;
+  return true;
+}
+
+bool horizonLemmaHolds(const ModelInstance& in) {
+  const auto& sem = in.options.semantics;
+  if (sem.alpha < 0 || sem.epsilon > 0 || !hazardNonDecreasing(in)) return false;
+  // Longest gap-minimal plan: every gap is held up by a leg (travel + rho) or by one lower-bound
+  // constraint through it (`<`, `!=`, a requirement's minimum length) or by a duration minimum,
+  // each duration at most once (docs/model.md, "Exactness").
+  const double crossing = in.slowestCrossingSeconds();
+  const double n = static_cast<double>(in.agents.size());
+  const double rho = std::ceil((sem.rhoCoalitionSeconds() + sem.rhoAgentSeconds()) * n - 1e-9);
+  const double activity = std::max(1.0, std::ceil(sem.minActivitySeconds - 1e-9));
+  const double gaps = static_cast<double>(std::max<std::size_t>(1, in.layerOrder.size()) - 1);
+  double longest = gaps * std::max(crossing + rho, activity);
+  for (const auto& d : in.durations) longest += static_cast<double>(std::max(0LL, d.min));
+  return longest <= static_cast<double>(in.horizonMax);
+}
+
+std::vector<SearchRestriction> searchRestrictions(const ModelInstance& in, OrderCoverage coverage) {
+  std::vector<SearchRestriction> out;
+  const TimepointOrder order = timepointOrderOf(in);
+  if (!coverage.allExtensions && !order.unique()) {
+    // The layer order is one linear extension; name it and say how many the network allows.
+    std::vector<int> classOrder;
+    std::vector<int> seen(static_cast<std::size_t>(order.classes()), 0);
+    for (int t : in.layerOrder) {
+      const int c = order.classOf[static_cast<std::size_t>(t)];
+      if (!seen[static_cast<std::size_t>(c)]++) classOrder.push_back(c);
+    }
+    constexpr std::uint64_t kCap = 1000000;
+    const auto count = order.countExtensions(kCap);
+    out.push_back({"timepoint-order",
+                   fmt::format("one order of the timepoints, {} ({} the network allows)",
+                               describeOrder(order, classOrder, in.timepoints),
+                               count >= kCap ? std::string("one of more than a million orders")
+                                             : fmt::format("one of {} orders", count))});
+  }
+  if (!stationaryLemmaHolds(in)) {
+    out.push_back({"one-leg-per-gap",
+                   "at most one leg per agent between consecutive timepoints: no leg spans a timepoint, and the "
+                   "agents making the same move between two timepoints are charged rho as one group"});
+  }
+  if (!horizonLemmaHolds(in)) {
+    out.push_back({"horizon-cap", fmt::format("every timepoint at most {} s (the model's horizon bound, not proved "
+                                              "to keep an optimal plan for these weights, failure models or this "
+                                              "bound)",
+                                              in.horizonMax)});
+  }
+  for (const auto& r : in.requirements)
+    if (r.compositionsTruncated) {
+      out.push_back({"composition-enumeration",
+                     fmt::format("requirement {}: only the first {} minimal compositions were enumerated", r.id,
+                                 r.compositions.size())});
+      break;
+    }
+  return out;
+}
+
+}  // namespace redplan::cp

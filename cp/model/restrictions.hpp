@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// What the layered model of an instance leaves out of the plans semantics §3 allows
+// (docs/model.md, "Exactness"). A run may print `optimal` or `infeasible` only when this list is
+// empty; otherwise it says `optimal-under-restriction` / `infeasible-under-restriction` and names
+// every entry. Each entry is dropped only where a lemma of docs/model.md proves it loses no
+// optimal plan (and no feasible one) for this instance.
+#pragma once
+
+#include <vector>
+
+#include "cp/model/model_instance.hpp"
+#include "cp/plan/plan.hpp"
+
+namespace redplan::cp {
+
+/// How the timepoint order is searched.
+struct OrderCoverage {
+  bool allExtensions = false;  ///< every linear extension of the network is searched (solve's order branch)
+};
+
+/// The restrictions of the layered model of `in` (ids: docs/plan-format.md, "Restrictions").
+[[nodiscard]] std::vector<SearchRestriction> searchRestrictions(const ModelInstance& in,
+                                                                OrderCoverage coverage = {});
+
+/// Lemma "stationary" (docs/model.md): no available agent is mobile (no plan has a leg), or no
+/// available agent can serve a requirement away from its start, no min-access constraint asks for
+/// arrivals, and alpha >= 0 (removing every leg of a plan keeps it valid and costs no more). Either
+/// way one leg per gap loses nothing.
+[[nodiscard]] bool stationaryLemmaHolds(const ModelInstance& in);
+
+/// Lemma "horizon" (docs/model.md): the cost cannot fall when a gap grows (alpha >= 0,
+/// epsilon <= 0, every failure model with a non-decreasing hazard), and the longest gap-minimal
+/// layered plan fits the horizon bound. Then the bound cuts no optimal layered plan.
+[[nodiscard]] bool horizonLemmaHolds(const ModelInstance& in);
+
+}  // namespace redplan::cp
