@@ -286,6 +286,10 @@ std::vector<OptionSpec> buildTable() {
                      REDPLAN_REF(model.safetyResolution), 10, 1e8));
   t.push_back(intOpt({"model.cost-resolution", "", "integer cost units per unit of the real cost", ""},
                      REDPLAN_REF(model.costResolution), 10, 1e8));
+  t.push_back(intOpt({"model.max-orders", "",
+                      "search every timepoint order the temporal network allows when there are at most this many "
+                      "(0: one order only, named as a restriction)", ""},
+                     REDPLAN_REF(model.maxOrders), 0, 100000));
   t.push_back(intOpt({"model.max-size", "", "do not post models estimated above this many variables and reified "
                       "arrivals (0 = no limit; docs/model.md \"Model size\")", ""},
                      REDPLAN_REF(model.maxModelSize), 0, kNoMax));

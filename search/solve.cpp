@@ -4,11 +4,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "cp/model/mission_model.hpp"
 #include "cp/model/model_size.hpp"
 #include "cp/model/restrictions.hpp"
+#include "cp/model/timepoint_order.hpp"
 #include "search/branching.hpp"
 
 namespace redplan::search {
@@ -111,8 +113,8 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
     result.status = SolveStatus::ModelError;
     return result;
   }
-  if (const auto size = cp::estimateModelSize(instance);
-      options.model.maxModelSize > 0 && size.total() > options.model.maxModelSize) {
+  const auto size = cp::estimateModelSize(instance);
+  if (options.model.maxModelSize > 0 && size.total() > options.model.maxModelSize) {
     // Posting such a model alone takes minutes and gigabytes; refuse it as a limit, not an error.
     result.diagnostics.warning(where, fmt::format("not solved: the layered model would need {} (total {} above "
                                                   "model.max-size = {})",
@@ -123,23 +125,60 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
     return result;
   }
 
-  cp::MissionModel root(built.instance);
-  postMissionBranching(root, options.search, options.seed);
-  const bool rootFailed = root.status() == Gecode::SS_FAILED;
-  {
-    Gecode::IntVarArgs ints;
-    Gecode::BoolVarArgs bools;
-    missionDecisions(root, ints, bools);
-    result.stats.variables = ints.size() + bools.size();
+  // Timepoint orders: one search per linear extension of the qualitative network when it allows
+  // several (up to model.max-orders), sharing the incumbent; a totally ordered mission runs once.
+  const cp::TimepointOrder order = cp::timepointOrderOf(instance);
+  const auto orderCount = order.countExtensions(static_cast<std::uint64_t>(std::max(1, options.model.maxOrders)) + 1);
+  std::vector<std::shared_ptr<const cp::ModelInstance>> instances;
+  // Every order's model is posted before the search (the most promising first), so all of them
+  // together must stay within model.max-size; otherwise one order, named as a restriction.
+  const bool allFit = options.model.maxModelSize <= 0 ||
+                      static_cast<double>(size.total()) * static_cast<double>(orderCount) <=
+                          static_cast<double>(options.model.maxModelSize);
+  if (orderCount > 1 && orderCount <= static_cast<std::uint64_t>(options.model.maxOrders) && allFit) {
+    order.forEachExtension([&](const std::vector<int>& classOrder) {
+      auto copy = std::make_shared<cp::ModelInstance>(instance);
+      copy->layerOrder = order.layerOrder(classOrder);
+      instances.push_back(std::move(copy));
+      return true;
+    });
+    cp::OrderCoverage all;
+    all.allExtensions = true;
+    result.restrictions = cp::searchRestrictions(instance, all);
+  } else {
+    instances.push_back(built.instance);
+  }
+  struct OrderRun {
+    std::unique_ptr<cp::MissionModel> root;
+    double rootBound = 0;
+  };
+  std::vector<OrderRun> runs;
+  for (const auto& inst : instances) {
+    OrderRun run;
+    run.root = std::make_unique<cp::MissionModel>(inst);
+    postMissionBranching(*run.root, options.search, options.seed);
+    if (result.stats.variables == 0) {
+      Gecode::IntVarArgs ints;
+      Gecode::BoolVarArgs bools;
+      missionDecisions(*run.root, ints, bools);
+      result.stats.variables = ints.size() + bools.size();
+    }
+    if (run.root->status() == Gecode::SS_FAILED) continue;  // this order has no plan at all
+    run.rootBound = run.root->cost().min() / res;
+    runs.push_back(std::move(run));
   }
   result.stats.modelSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (rootFailed) {
+  if (runs.empty()) {
     result.status = exhaustedStatus(false, result.restrictions);
     return result;
   }
-  const double rootBound = root.cost().min() / res;
+  // The most promising order first: a good incumbent early prunes the others.
+  std::stable_sort(runs.begin(), runs.end(), [](const OrderRun& a, const OrderRun& b) { return a.rootBound < b.rootBound; });
+  double rootBound = runs.front().rootBound;
   result.stats.rootBound = rootBound;
 
+  EngineStats total;
+  double offset = 0;  // seconds spent in earlier orders
   auto onSolution = [&](const cp::MissionModel& s, const EngineStats& st) {
     if (observer == nullptr) return;
     cp::Plan plan = cp::extractPlan(s);
@@ -148,39 +187,94 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
     p.bound = rootBound;
     p.gap = relativeGap(p.cost, rootBound);
     p.stats = st;
+    p.stats.nodes += total.nodes;
+    p.stats.fails += total.fails;
+    p.stats.restarts += total.restarts;
+    p.stats.elapsedSeconds += offset;
     plan.cost.bound = p.bound;
     plan.cost.gap = p.gap;
     plan.restrictions = result.restrictions;
     plan.caps = cp::RedundancyCaps{instance.options.psiMobile, instance.options.psiImmobile};
-    fillStatistics(plan, st);
+    fillStatistics(plan, p.stats);
     observer->onPlan(plan, p);
   };
   DecisionVars<cp::MissionModel> decisions = missionDecisions;
-  auto run = runEngine<cp::MissionModel>(root, options.search, options.seed, onSolution, decisions);
-  result.stats.engine = run.stats;
-  result.stats.flow = flowStats(root);
+  std::unique_ptr<cp::MissionModel> best;
+  bool complete = true;
+  std::optional<double> openBound;  // smallest root bound of an order whose search did not finish
+  const auto runStart = Clock::now();
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    auto& run = runs[i];
+    SearchOptions so = options.search;
+    const double used = std::chrono::duration<double>(Clock::now() - runStart).count();
+    if (runs.size() > 1) {
+      // A fair share of what is left; time an order does not use passes to the next ones.
+      if (so.timeLimitSeconds > 0) {
+        const double left = so.timeLimitSeconds - used;
+        if (left <= 0) {
+          complete = false;
+          openBound = std::min(openBound.value_or(run.rootBound), run.rootBound);
+          continue;
+        }
+        so.timeLimitSeconds = left / static_cast<double>(runs.size() - i);
+      }
+      if (so.nodeLimit > 0) so.nodeLimit = std::max<std::int64_t>(1, so.nodeLimit - static_cast<std::int64_t>(total.nodes));
+      if (so.failLimit > 0) so.failLimit = std::max<std::int64_t>(1, so.failLimit - static_cast<std::int64_t>(total.fails));
+      if (best) {
+        // Only plans better than the incumbent of the earlier orders are of interest here.
+        if (run.root->cost().min() >= best->cost().val()) continue;
+        Gecode::rel(*run.root, run.root->cost(), Gecode::IRT_LE, best->cost().val());
+        if (run.root->status() == Gecode::SS_FAILED) continue;
+      }
+    }
+    offset = used;
+    auto r = runEngine<cp::MissionModel>(*run.root, so, options.seed, onSolution, decisions);
+    const auto flow = flowStats(*run.root);
+    result.stats.flow.checks += flow.checks;
+    result.stats.flow.lpChecks += flow.lpChecks;
+    result.stats.flow.failures += flow.failures;
+    result.stats.flow.suggestions += flow.suggestions;
+    result.stats.flow.seconds += flow.seconds;
+    result.stats.flow.nogoodsLearnt += flow.nogoodsLearnt;
+    result.stats.flow.nogoodsUsed += flow.nogoodsUsed;
+    if (r.stats.timeToFirstSeconds >= 0 && total.timeToFirstSeconds < 0) total.timeToFirstSeconds = offset + r.stats.timeToFirstSeconds;
+    if (r.stats.timeToBestSeconds >= 0) total.timeToBestSeconds = offset + r.stats.timeToBestSeconds;
+    total.nodes += r.stats.nodes;
+    total.fails += r.stats.fails;
+    total.restarts += r.stats.restarts;
+    total.nogoods += r.stats.nogoods;
+    total.propagations += r.stats.propagations;
+    total.solutions += r.stats.solutions;
+    total.depth = std::max(total.depth, r.stats.depth);
+    total.lnsProofRuns += r.stats.lnsProofRuns;
+    if (r.outcome != EngineOutcome::Complete) {
+      complete = false;
+      openBound = std::min(openBound.value_or(run.rootBound), run.rootBound);
+    }
+    if (r.best) best = std::move(r.best);
+  }
+  total.elapsedSeconds = std::chrono::duration<double>(Clock::now() - runStart).count();
+  result.stats.engine = total;
 
-  if (run.best) {
-    const bool optimal = run.outcome == EngineOutcome::Complete;
-    result.status = optimal ? exhaustedStatus(true, result.restrictions) : SolveStatus::Feasible;
-    cp::Plan plan = cp::extractPlan(*run.best);
+  if (best) {
+    result.status = complete ? exhaustedStatus(true, result.restrictions) : SolveStatus::Feasible;
+    cp::Plan plan = cp::extractPlan(*best);
     // The engine bounds the model's integer cost; the plan's cost is the exact score, equal to it
     // up to 1/costResolution. Report bound and gap against the exact score so that gap 0 means
     // optimal and bound <= cost always holds.
     const double cost = plan.cost.cost;
-    result.bound = optimal ? cost : std::min(rootBound, cost);
+    result.bound = complete ? cost : std::min(openBound.value_or(rootBound), cost);
     result.gap = relativeGap(cost, *result.bound);
     plan.status = toPlanStatus(result.status);
     plan.restrictions = result.restrictions;
     plan.caps = cp::RedundancyCaps{instance.options.psiMobile, instance.options.psiImmobile};
     plan.cost.bound = result.bound;
     plan.cost.gap = result.gap;
-    fillStatistics(plan, run.stats);
+    fillStatistics(plan, total);
     result.best = std::move(plan);
   } else {
-    result.status = run.outcome == EngineOutcome::Complete ? exhaustedStatus(false, result.restrictions)
-                                                           : SolveStatus::LimitReached;
-    if (result.status == SolveStatus::LimitReached) result.bound = rootBound;
+    result.status = complete ? exhaustedStatus(false, result.restrictions) : SolveStatus::LimitReached;
+    if (result.status == SolveStatus::LimitReached) result.bound = openBound.value_or(rootBound);
   }
   return result;
 }

@@ -115,7 +115,10 @@ SimulationReport simulate(const std::shared_ptr<const cp::Mission>& mission, con
       for (const auto& ev : rr.events) {
         ++st.replans;
         st.invalidRemainders += ev.remainderValid ? 0 : 1;
-        st.solved += ev.status == search::SolveStatus::Optimal || ev.status == search::SolveStatus::Feasible ? 1 : 0;
+        st.solved += ev.status == search::SolveStatus::Optimal || ev.status == search::SolveStatus::Feasible ||
+                             ev.status == search::SolveStatus::OptimalUnderRestriction
+                         ? 1
+                         : 0;
         st.verified += ev.planVerified ? 1 : 0;
         st.limitReached +=
             ev.status == search::SolveStatus::Feasible || ev.status == search::SolveStatus::LimitReached ? 1 : 0;

@@ -36,6 +36,9 @@ struct ModelOptions {
   int safetyResolution = 100000; ///< SAF is an integer in [0, safetyResolution]
   int costResolution = 1000000;  ///< cost units per unit of the real-valued cost (docs/model.md)
   bool layerOrderFromTimes = false;  ///< reserved: search the timepoint order (not implemented: order fixed)
+  /// Search every timepoint order the network allows (one search per linear extension, sharing the
+  /// incumbent) when there are at most this many; above, one order only (a named restriction).
+  int maxOrders = 24;
   /// Refuse to post a model whose estimate (cp/model/model_size.hpp) exceeds this; 0 = no limit.
   long long maxModelSize = 2000000;
   FlowCheck flowCheck = FlowCheck::Leaves;  ///< transport flow check (docs/model.md)

@@ -80,10 +80,11 @@ std::vector<SearchRestriction> searchRestrictions(const ModelInstance& in, Order
     constexpr std::uint64_t kCap = 1000000;
     const auto count = order.countExtensions(kCap);
     out.push_back({"timepoint-order",
-                   fmt::format("one order of the timepoints, {} ({} the network allows)",
+                   fmt::format("one order of the timepoints, {} ({} the network allows; model.max-orders = {})",
                                describeOrder(order, classOrder, in.timepoints),
                                count >= kCap ? std::string("one of more than a million orders")
-                                             : fmt::format("one of {} orders", count))});
+                                             : fmt::format("one of {} orders", count),
+                               in.options.maxOrders)});
   }
   if (!stationaryLemmaHolds(in)) {
     out.push_back({"one-leg-per-gap",

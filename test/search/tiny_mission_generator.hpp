@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -23,6 +24,18 @@ struct TinyMission {
   std::string xml;                    ///< mission XML
   std::vector<std::string> timeline;  ///< timepoint names, chain order
 };
+
+/// The opening of a generated TransTerrA mission: name, organisation model and the pool.
+inline std::string tinyMissionHead(const std::string& name, int sherpa, int coyote, int payload) {
+  static const std::string kSchema = "http://www.rock-robotics.org/2014/01/om-schema#";
+  std::string xml = "<?xml version=\"1.0\"?>\n<mission>\n";
+  xml += fmt::format("  <name>{}</name>\n", name);
+  xml += "  <organization_model>http://www.rock-robotics.org/2015/12/projects/TransTerrA</organization_model>\n  <resources>\n";
+  for (const auto& [type, n] : {std::pair<const char*, int>{"SherpaTT", sherpa}, {"CoyoteIII", coyote}, {"Payload", payload}})
+    if (n > 0) xml += fmt::format("    <resource><model>{}{}</model><maxCardinality>{}</maxCardinality></resource>\n", kSchema, type, n);
+  xml += "  </resources>\n";
+  return xml;
+}
 
 /// The mission of `seed` (deterministic: std::mt19937 with explicit integer draws).
 inline TinyMission generateTinyMission(std::uint32_t seed) {
@@ -38,16 +51,8 @@ inline TinyMission generateTinyMission(std::uint32_t seed) {
   std::vector<std::string> locNames = {"depot", "a", "b"};
   locNames.resize(static_cast<std::size_t>(locations));
 
-  std::string xml = "<?xml version=\"1.0\"?>\n<mission>\n";
-  xml += fmt::format("  <name>tiny-{}</name>\n", seed);
-  xml += "  <organization_model>http://www.rock-robotics.org/2015/12/projects/TransTerrA</organization_model>\n  <resources>\n";
-  auto pool = [&](const std::string& type, int n) {
-    if (n > 0) xml += fmt::format("    <resource><model>{}{}</model><maxCardinality>{}</maxCardinality></resource>\n", kSchema, type, n);
-  };
-  pool("SherpaTT", sherpa);
-  pool("CoyoteIII", coyote);
-  pool("Payload", payload);
-  xml += "  </resources>\n  <constants>\n";
+  std::string xml = tinyMissionHead(fmt::format("tiny-{}", seed), sherpa, coyote, payload);
+  xml += "  <constants>\n";
   for (int l = 0; l < locations; ++l) {
     const int x = l == 0 ? 0 : draw(2, 20) * 100, y = l == 0 ? 0 : draw(0, 20) * 100;
     xml += fmt::format("    <location><id>{}</id><x>{}</x><y>{}</y><z>0</z></location>\n", locNames[static_cast<std::size_t>(l)], x, y);
