@@ -125,7 +125,7 @@ ExitCode runSimulate(const SimulateArgs& args) {
   }
   const auto loaded = loadPlanAndMission("simulate", args.source, args.planFile, cp::SemanticOverrides{}, false);
   if (!loaded) return ExitCode::BadInput;
-  if (loaded->plan.status == cp::PlanStatus::Infeasible || loaded->plan.status == cp::PlanStatus::Unknown) {
+  if (cp::carriesNoPlan(loaded->plan.status)) {
     std::cerr << fmt::format("{}: error: the plan has status {} and assigns nothing: nothing to simulate\n",
                              args.planFile, cp::toString(loaded->plan.status));
     return ExitCode::BadInput;
