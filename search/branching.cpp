@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <vector>
 
@@ -54,18 +55,99 @@ std::vector<int> distanceTable(const cp::ModelInstance& in) {
   return d;
 }
 
-/// Value of a layer-major position (index i = layer * agents + agent): stay where the agent was
-/// at the previous layer if that is still possible (a cheap plan mostly waits: energy counts the
-/// horizon, not the distance), else the smallest location. Branching x = v / x != v stays complete.
-int stayWhereItWas(const Gecode::Space& home, Gecode::IntVar x, int i) {
+/// Where a mobile agent at `from` (layer k - 1) is needed as a carrier at layer k: the
+/// destination l' with the largest demand of immobile agents fixed to go from -> l' that the
+/// carriers already fixed to make that leg do not cover, among the values x still allows; -1 if
+/// no load waits at `from`. O(agents) per call.
+int loadWaiting(const cp::MissionModel& m, Gecode::IntVar x, int self, int k, int from) {
+  const auto& in = m.instance();
+  const int agents = static_cast<int>(in.agents.size());
+  std::vector<int> need(in.locations.size(), 0);
+  bool any = false;
+  for (int b = 0; b < agents; ++b) {
+    if (b == self) continue;
+    const Gecode::IntVar p = m.position(b, k - 1), q = m.position(b, k);
+    if (!p.assigned() || p.val() != from || !q.assigned() || q.val() == from) continue;
+    const auto& type = in.types[static_cast<std::size_t>(in.agents[static_cast<std::size_t>(b)].type)];
+    need[static_cast<std::size_t>(q.val())] += type.mobile ? -type.capacity : type.demand;
+    any = any || !type.mobile;
+  }
+  if (!any) return -1;
+  int best = -1;
+  for (Gecode::IntVarValues v(x); v(); ++v)
+    if (v.val() != from && need[static_cast<std::size_t>(v.val())] > 0 &&
+        (best < 0 || need[static_cast<std::size_t>(v.val())] > need[static_cast<std::size_t>(best)]))
+      best = v.val();
+  return best;
+}
+
+/// Value of a layer-major position (index i = layer * agents + agent): with `fetchLoads`
+/// (search.payload-affinity) a mobile agent first goes where payloads fixed to leave its location
+/// need a carrier (loadWaiting); otherwise every agent
+/// stays where it was at the previous layer if that is still possible (a cheap plan mostly waits:
+/// energy counts the horizon, not the distance), else takes the smallest location. Branching
+/// x = v / x != v stays complete. Why the carrier rule: with assignments fixed before routes, a
+/// payload whose next requirement is elsewhere is fixed to move, and "stay" for every carrier of
+/// that layer fails only once the last carrier is placed, so the search tried the carriers'
+/// locations one by one (generated (6,32,8,32) missions: no first plan in 40 s).
+int positionValue(const Gecode::Space& home, Gecode::IntVar x, int i, bool fetchLoads) {
   const auto& m = static_cast<const cp::MissionModel&>(home);
   const int agents = static_cast<int>(m.instance().agents.size());
   const int a = i % agents, k = i / agents;
   if (k > 0) {
     const Gecode::IntVar prev = m.position(a, k - 1);
-    if (prev.assigned() && x.in(prev.val())) return prev.val();
+    if (prev.assigned()) {
+      const auto& in = m.instance();
+      if (fetchLoads && in.types[static_cast<std::size_t>(in.agents[static_cast<std::size_t>(a)].type)].mobile) {
+        if (const int to = loadWaiting(m, x, a, k, prev.val()); to >= 0) return to;
+      }
+      if (x.in(prev.val())) return prev.val();
+    }
   }
   return x.min();
+}
+
+/// Requirement order of the assignment branching (set once per space by postMissionBranching).
+struct AssignmentOrder {
+  std::vector<int> requirements;  ///< requirementsInLayerOrder
+};
+
+/// Value of assignment(r, a) for row-major index i over `order` (see postMissionBranching): 1,
+/// except for an immobile agent whose latest earlier requirement was served together with mobile
+/// agents of which none serves r: then 0 first. So payloads stay with the carriers they were
+/// with (a unit moves as one), instead of the lowest payload of a type joining every
+/// requirement and needing a carrier for every move. Symmetry breaking still holds: it is a
+/// constraint, and the value order only changes which branch is tried first.
+int keepWithCarriers(const Gecode::Space& home, Gecode::BoolVar, int i, const AssignmentOrder& order) {
+  const auto& m = static_cast<const cp::MissionModel&>(home);
+  const auto& in = m.instance();
+  const int agents = static_cast<int>(in.agents.size());
+  const int pos = i / agents, a = i % agents;
+  if (in.types[static_cast<std::size_t>(in.agents[static_cast<std::size_t>(a)].type)].mobile) return 1;
+  const int r = order.requirements[static_cast<std::size_t>(pos)];
+  // Only where mobile agents serve r: a payload-only requirement keeps no carrier anyway.
+  bool carriersAtR = false;
+  for (int c = 0; c < agents && !carriersAtR; ++c)
+    carriersAtR = in.types[static_cast<std::size_t>(in.agents[static_cast<std::size_t>(c)].type)].mobile &&
+                  !(m.assigned(r, c).assigned() && m.assigned(r, c).val() == 0);
+  if (!carriersAtR) return 1;
+  const int startLayer = in.layerOf(in.requirements[static_cast<std::size_t>(r)].from);
+  for (int j = pos - 1; j >= 0; --j) {
+    const int q = order.requirements[static_cast<std::size_t>(j)];
+    if (in.layerOf(in.requirements[static_cast<std::size_t>(q)].to) > startLayer) continue;
+    const Gecode::BoolVar was = m.assigned(q, a);
+    if (!was.assigned() || was.val() == 0) continue;
+    bool mobileThere = false;
+    for (int c = 0; c < agents; ++c) {
+      if (!in.types[static_cast<std::size_t>(in.agents[static_cast<std::size_t>(c)].type)].mobile) continue;
+      if (!m.assigned(q, c).assigned() || m.assigned(q, c).val() == 0) continue;
+      mobileThere = true;
+      const Gecode::BoolVar now = m.assigned(r, c);
+      if (!now.assigned() || now.val() == 1) return 1;
+    }
+    return mobileThere ? 0 : 1;
+  }
+  return 1;
 }
 
 }  // namespace
@@ -95,7 +177,13 @@ void postMissionBranching(cp::MissionModel& model, const SearchOptions& opts, st
     branch(model, comp, INT_VAR_NONE(), INT_VAL_RND(rnd));
   else
     branch(model, comp, INT_VAR_NONE(), INT_VAL_MIN());
-  branch(model, rows, BOOL_VAR_NONE(), BOOL_VAL_MAX());
+  if (opts.payloadAffinity && opts.branching == Branching::Staged) {
+    auto assignmentOrder = std::make_shared<const AssignmentOrder>(AssignmentOrder{order});
+    branch(model, rows, BOOL_VAR_NONE(),
+           BOOL_VAL([assignmentOrder](const Space& home, BoolVar x, int i) { return keepWithCarriers(home, x, i, *assignmentOrder); }));
+  } else {
+    branch(model, rows, BOOL_VAR_NONE(), BOOL_VAL_MAX());
+  }
   const int layers = layersOf(model);
   if (opts.branching == Branching::Staged) {
     // Every agent's position at layer k before any at layer k+1, mobile and immobile together:
@@ -106,7 +194,9 @@ void postMissionBranching(cp::MissionModel& model, const SearchOptions& opts, st
     IntVarArgs layerMajor;
     for (int k = 0; k < layers; ++k)
       for (int a = 0; a < agents; ++a) layerMajor << model.position(a, k);
-    branch(model, layerMajor, INT_VAR_NONE(), INT_VAL(&stayWhereItWas));
+    const bool fetch = opts.payloadAffinity;
+    branch(model, layerMajor, INT_VAR_NONE(),
+           INT_VAL([fetch](const Space& home, IntVar x, int i) { return positionValue(home, x, i, fetch); }));
     branch(model, model.times(), INT_VAR_NONE(), INT_VAL_MIN());
     branch(model, model.cost(), INT_VAL_MIN());
     return;

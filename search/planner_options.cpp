@@ -207,6 +207,10 @@ std::vector<OptionSpec> buildTable() {
                      REDPLAN_REF(search.lnsMaxGrowth), 1, 1e6));
   t.push_back(boolOpt({"search.random-tie-break", "", "break variable-selection ties at random (seeded)", ""},
                       REDPLAN_REF(search.randomTieBreak)));
+  t.push_back(boolOpt({"search.payload-affinity", "",
+                       "staged branching: a payload is first kept off requirements its carriers do not serve, a carrier "
+                       "first goes where a payload fixed to leave its location needs one", ""},
+                      REDPLAN_REF(search.payloadAffinity)));
   t.push_back(choiceOpt({"search.branching", "branching",
                          "branchers: staged (compositions, agents, routes layer by layer), model-default, or "
                          "staged-agent-routes (routes agent by agent, immobile ones from the transport flow)", ""},

@@ -58,6 +58,7 @@ struct SearchOptions {
   std::int64_t lnsGrowAfter = 8;      ///< LNS: double the neighbourhood fail limit after N without improvement (0 = never)
   std::int64_t lnsMaxGrowth = 128;    ///< LNS: the neighbourhood fail limit grows to at most this multiple
   bool randomTieBreak = false;        ///< break variable-selection ties at random (seeded)
+  bool payloadAffinity = true;        ///< staged: payloads stay with their carriers, carriers fetch waiting loads
   Branching branching = Branching::Staged;  ///< which branching is posted on the root
 };
 

@@ -34,7 +34,7 @@ redplan_test_folder(cp/generator redplan_generator)
 redplan_test_folder(flow         redplan_flow glpk::glpk)
 redplan_test_folder(propagators  redplan_propagators)
 redplan_test_folder(cp/model     redplan_model)
-redplan_test_folder(search       redplan_search)
+redplan_test_folder(search       redplan_search redplan_generator)
 redplan_test_folder(app          redplan_search)
 
 # Layering: orgmodel/ and flow/ never include Gecode; no folder includes one to its right.

@@ -136,7 +136,7 @@ struct Schedule {
   std::vector<double> times;                       ///< per timepoint t0, t1, ...
   std::map<std::string, AgentRoute> routes;        ///< per agent
   std::vector<Leg> legs;
-  std::vector<std::vector<std::string>> teams;     ///< per task requirement (file id - 1): assigned agents
+  std::vector<std::vector<std::string>> teams;     ///< per task requirement (file id - 1): the agents present (the witness assigns a minimal subset)
 };
 
 Schedule schedule(const Scenario& s, const Mission& m, const SemanticOptions& sem) {
@@ -197,6 +197,34 @@ Schedule schedule(const Scenario& s, const Mission& m, const SemanticOptions& se
 }
 
 std::string errorPrefix() { return "redplan generate"; }
+
+/// Whether `agents` meet r's type minima and provide every functionality of r.
+bool meets(const Mission& m, const Requirement& r, const std::vector<AgentId>& agents) {
+  std::vector<std::uint32_t> counts(m.pool().size(), 0);
+  orgmodel::ModelPool pool;
+  for (auto a : agents) {
+    ++counts[m.agent(a).type.index()];
+    pool[m.poolEntry(m.agent(a).type).type] += 1;
+  }
+  for (std::size_t t = 0; t < counts.size(); ++t)
+    if (counts[t] < r.minCount[t]) return false;
+  for (const auto& f : r.functionalities)
+    if (!orgmodel::hasFunctionality(*m.model(), pool, f)) return false;
+  return true;
+}
+
+/// The team without every agent the requirement can do without, payloads first: an
+/// inclusion-minimal assignment, so the witness lies in the solver's default space (psi_m =
+/// psi_notm = 0, no agents beyond a minimal composition). Team members that are not assigned
+/// still travel with their unit.
+std::vector<AgentId> minimalAssignment(const Mission& m, const Requirement& r, std::vector<AgentId> team) {
+  for (std::size_t i = team.size(); i-- > 0;) {
+    auto without = team;
+    without.erase(without.begin() + static_cast<std::ptrdiff_t>(i));
+    if (meets(m, r, without)) team = std::move(without);
+  }
+  return team;
+}
 
 }  // namespace
 
@@ -287,10 +315,9 @@ GeneratorResult generateMission(const GeneratorOptions& options,
     }
     std::vector<AgentId> ids;
     for (const auto& a : m.agents())
-      if (names.count(a.name)) {
-        ra.agents.push_back(a.name);
-        ids.push_back(a.id);
-      }
+      if (names.count(a.name)) ids.push_back(a.id);
+    if (!r.start) ids = minimalAssignment(m, r, std::move(ids));
+    for (auto a : ids) ra.agents.push_back(m.agent(a).name);
     ra.reliability = requirementReliability(m, r, ids, plan.times[r.from.index()], plan.times[r.to.index()]);
     witness.requirements.push_back(std::move(ra));
   }
