@@ -35,8 +35,28 @@ redplan_test_folder(flow         redplan_flow glpk::glpk)
 redplan_test_folder(propagators  redplan_propagators)
 redplan_test_folder(cp/model     redplan_model)
 redplan_test_folder(search       redplan_search redplan_generator)
+redplan_test_folder(sim          redplan_sim)
 redplan_test_folder(app          redplan_search)
+redplan_test_folder(api          redplan_api)
+# The plan viewer tests decode the browser's screenshot (test/app/view_cli_test.cpp).
+find_package(PNG REQUIRED)
+target_link_libraries(test_app PRIVATE PNG::PNG)
 
 # Layering: orgmodel/ and flow/ never include Gecode; no folder includes one to its right.
 add_test(NAME layering COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-layering.sh
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# MiniZinc route (test/fzn/run_fzn_tests.sh): native globals = decompositions; bad FlatZinc refused.
+if(TARGET fzn-redplan)
+  foreach(mode globals bad)
+    add_test(NAME fzn_${mode} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fzn/run_fzn_tests.sh ${mode}
+      ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+    set_tests_properties(fzn_${mode} PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()
+
+# The installed package (test/embed/run_install_test.sh): install, build examples/embed with
+# find_package(redplan), run it; the plan verifies and respects the example's side constraint.
+add_test(NAME embed_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/embed/run_install_test.sh
+  ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} "${CMAKE_CXX_COMPILER_LAUNCHER}")
+set_tests_properties(embed_install PROPERTIES TIMEOUT 600)
