@@ -17,6 +17,7 @@ packages=(
   libfmt-dev               # formatting
   doctest-dev              # unit tests
   clang libclang-rt-14-dev # libFuzzer targets run inside `make test`
+  gnuplot-nox time python3 # benchmarks/scaling.py: plot, peak memory, the script itself
   jq                       # benchmark scripts read --json output (simulate.sh, upstream_comparison.sh)
   minizinc flatzinc        # MiniZinc route: fzn-redplan tests, Gecode's FlatZinc library and solver config
   chromium                 # the plan viewer's tests load its page in a real (headless) browser

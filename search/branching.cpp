@@ -28,21 +28,15 @@ std::vector<int> requirementsInLayerOrder(const cp::ModelInstance& in) {
   return order;
 }
 
-int layersOf(const cp::MissionModel& m) {
-  const int agents = static_cast<int>(m.instance().agents.size());
-  return agents == 0 ? 0 : m.positions().size() / agents;
-}
-
 /// Positions of the agents with mobility `mobile`, agent-major (what the route brancher reads).
 Gecode::IntVarArgs positionsAgentMajor(const cp::MissionModel& m, bool mobile, int& agents) {
   const auto& in = m.instance();
-  const int layers = layersOf(m);
   Gecode::IntVarArgs v;
   agents = 0;
-  for (std::size_t a = 0; a < in.agents.size(); ++a) {
-    if (in.types[static_cast<std::size_t>(in.agents[a].type)].mobile != mobile) continue;
+  for (int a = 0; a < in.agentCount(); ++a) {
+    if (in.isMobile(a) != mobile) continue;
     ++agents;
-    for (int k = 0; k < layers; ++k) v << m.position(static_cast<int>(a), k);
+    v << m.route(a);
   }
   return v;
 }
@@ -83,28 +77,22 @@ int loadWaiting(const cp::MissionModel& m, Gecode::IntVar x, int self, int k, in
 
 /// Value of a layer-major position (index i = layer * agents + agent): with `fetchLoads`
 /// (search.payload-affinity) a mobile agent first goes where payloads fixed to leave its location
-/// need a carrier (loadWaiting); otherwise every agent
-/// stays where it was at the previous layer if that is still possible (a cheap plan mostly waits:
-/// energy counts the horizon, not the distance), else takes the smallest location. Branching
-/// x = v / x != v stays complete. Why the carrier rule: with assignments fixed before routes, a
-/// payload whose next requirement is elsewhere is fixed to move, and "stay" for every carrier of
-/// that layer fails only once the last carrier is placed, so the search tried the carriers'
-/// locations one by one (generated (6,32,8,32) missions: no first plan in 40 s).
+/// need a carrier (loadWaiting); otherwise the model's stay value (stay where it was, else the
+/// nearest location). Branching x = v / x != v stays complete. Why the carrier rule: with
+/// assignments fixed before routes, a payload whose next requirement is elsewhere is fixed to
+/// move, and "stay" for every carrier of that layer fails only once the last carrier is placed,
+/// so the search tried the carriers' locations one by one (generated (6,32,8,32) missions: no
+/// first plan in 40 s).
 int positionValue(const Gecode::Space& home, Gecode::IntVar x, int i, bool fetchLoads) {
   const auto& m = static_cast<const cp::MissionModel&>(home);
-  const int agents = static_cast<int>(m.instance().agents.size());
+  const int agents = m.instance().agentCount();
   const int a = i % agents, k = i / agents;
-  if (k > 0) {
+  if (fetchLoads && k > 0 && m.instance().isMobile(a)) {
     const Gecode::IntVar prev = m.position(a, k - 1);
-    if (prev.assigned()) {
-      const auto& in = m.instance();
-      if (fetchLoads && in.types[static_cast<std::size_t>(in.agents[static_cast<std::size_t>(a)].type)].mobile) {
-        if (const int to = loadWaiting(m, x, a, k, prev.val()); to >= 0) return to;
-      }
-      if (x.in(prev.val())) return prev.val();
-    }
+    if (prev.assigned())
+      if (const int to = loadWaiting(m, x, a, k, prev.val()); to >= 0) return to;
   }
-  return x.min();
+  return cp::MissionModel::layerMajorStayValue(home, x, i);
 }
 
 /// Requirement order of the assignment branching (set once per space by postMissionBranching).
@@ -184,18 +172,15 @@ void postMissionBranching(cp::MissionModel& model, const SearchOptions& opts, st
   } else {
     branch(model, rows, BOOL_VAR_NONE(), BOOL_VAL_MAX());
   }
-  const int layers = layersOf(model);
+  const int layers = in.layerCount();
   if (opts.branching == Branching::Staged) {
     // Every agent's position at layer k before any at layer k+1, mobile and immobile together:
     // the carrying, pool-sharing and timing propagators then see whole layer gaps, and a payload
     // is placed while the carriers of that gap are known. Measured against agent-by-agent routes
     // (docs/search.md, "Route order"): never worse on the corpus, and the only order that finds a
     // plan for test-mission-5 and transterra-mission-0.7 at all.
-    IntVarArgs layerMajor;
-    for (int k = 0; k < layers; ++k)
-      for (int a = 0; a < agents; ++a) layerMajor << model.position(a, k);
     const bool fetch = opts.payloadAffinity;
-    branch(model, layerMajor, INT_VAR_NONE(),
+    branch(model, model.positionsLayerMajor(), INT_VAR_NONE(),
            INT_VAL([fetch](const Space& home, IntVar x, int i) { return positionValue(home, x, i, fetch); }));
     branch(model, model.times(), INT_VAR_NONE(), INT_VAL_MIN());
     branch(model, model.cost(), INT_VAL_MIN());
