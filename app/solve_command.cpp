@@ -10,6 +10,8 @@
 // Exit codes: 0 plan found, 1 proved infeasible, 2 bad input, 3 limit reached without a plan,
 // 130 / 143 stopped by SIGINT / SIGTERM (summary and plan file as of then; a second signal ends
 // the process at once). The plan file's directory is checked before the mission is even loaded.
+// Exit codes: 0 plan found (optimal or feasible), 1 proved infeasible, 2 bad input, 3 limit reached
+// without a plan, 8 optimal only under the named restrictions, 9 infeasible only under them.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -183,13 +185,23 @@ void printSummary(const search::SolveResult& r, const search::PlannerOptions& o,
   if (gSignal != 0)
     out << fmt::format("interrupted: {} stopped the search; status, plan and bound are as of then\n",
                        signalName(gSignal));
+  // What the status and bound cover: the caps always, and every restriction the search worked under.
+  out << fmt::format("caps: psi_mobile {}, psi_immobile {} (optimal means optimal within these)\n", o.model.psiMobile,
+                     o.model.psiImmobile);
+  if (r.restrictions.empty()) {
+    out << "restrictions: none (the status holds for the mission)\n";
+  } else {
+    out << "restrictions (status and bound hold only among the plans these leave):\n";
+    for (const auto& x : r.restrictions) out << fmt::format("  {}: {}\n", x.id, x.text);
+  }
   if (r.best) {
     const auto& c = r.best->cost;
     out << fmt::format("cost: {:.6f} (SAT {:.4f}, SAF {:.6f}, E {:.3f} kWh, E_max {:.3f} kWh)\n", c.cost, c.sat,
                        c.saf, c.energyKwh, c.eMaxKwh);
   }
-  if (r.bound) out << fmt::format("bound: {:.6f}\n", *r.bound);
-  if (r.gap) out << fmt::format("gap: {}\n", gapText(*r.gap));
+  if (r.bound)
+    out << fmt::format("bound: {:.6f}{}\n", *r.bound, r.restrictions.empty() ? "" : " (under the restrictions)");
+  if (r.gap) out << fmt::format("gap: {}{}\n", gapText(*r.gap), r.restrictions.empty() ? "" : " (under the restrictions)");
   const auto& e = r.stats.engine;
   out << fmt::format("search: {} strategy, seed {}, {} thread(s); nodes {} fails {} restarts {} solutions {}\n",
                      search::toString(o.search.strategy), o.seed, o.search.threads, e.nodes, e.fails, e.restarts,
@@ -238,6 +250,12 @@ json summaryJson(const search::SolveResult& r, const search::PlannerOptions& o,
   json j;
   j["status"] = search::toString(r.status);
   j["interrupted"] = gSignal != 0 ? json(signalName(gSignal)) : json(nullptr);
+  json restrictions = json::array();
+  for (const auto& x : r.restrictions) restrictions.push_back({{"id", x.id}, {"text", x.text}});
+  j["restrictions"] = restrictions;
+  j["caps"] = {{"psi_mobile", o.model.psiMobile}, {"psi_immobile", o.model.psiImmobile}};
+  // A bound under restrictions bounds only the restricted plans, not the mission's optimum.
+  j["bound_under_restriction"] = !r.restrictions.empty();
   j["bound"] = r.bound ? json(*r.bound) : json(nullptr);
   j["gap"] = r.gap ? json(*r.gap) : json(nullptr);
   const auto& e = r.stats.engine;
@@ -264,6 +282,8 @@ cp::Plan emptyPlan(const search::SolveResult& r, const search::PlannerOptions& o
   p.missionFile = missionFile;
   p.options = o.model.semantics;
   p.status = search::toPlanStatus(r.status);
+  p.restrictions = r.restrictions;
+  p.caps = cp::RedundancyCaps{o.model.psiMobile, o.model.psiImmobile};
   p.cost.bound = r.bound;
   p.statistics.nodes = r.stats.engine.nodes;
   p.statistics.fails = r.stats.engine.fails;
@@ -331,7 +351,8 @@ ExitCode runSolve(const SolveArgs& args) {
       std::cerr << d.format();
   }
   std::optional<search::Explanation> why;
-  if (result.status == search::SolveStatus::Infeasible && gSignal == 0)
+  if ((result.status == search::SolveStatus::Infeasible ||
+       result.status == search::SolveStatus::InfeasibleUnderRestriction) && gSignal == 0)
     why = search::explainInfeasible(*loaded.mission, o, {}, [&](const std::string& line) {
       if (o.output.progress) std::cerr << line << "\n";
     });
@@ -350,6 +371,8 @@ ExitCode runSolve(const SolveArgs& args) {
     case search::SolveStatus::Infeasible: return ExitCode::NegativeResult;
     case search::SolveStatus::LimitReached: return ExitCode::LimitNoPlan;
     case search::SolveStatus::ModelError: return ExitCode::BadInput;
+    case search::SolveStatus::OptimalUnderRestriction: return ExitCode::RestrictedOptimal;
+    case search::SolveStatus::InfeasibleUnderRestriction: return ExitCode::RestrictedInfeasible;
   }
   return ExitCode::InternalError;
 }
@@ -357,8 +380,9 @@ ExitCode runSolve(const SolveArgs& args) {
 const CommandRegistration kRegistration(30, [](CLI::App& root, ExitCode& code) {
   auto args = std::make_shared<SolveArgs>();
   auto* cmd = root.add_subcommand("solve", "plan a mission: best plan, proved bound and gap (exit 0 plan, 1 infeasible, "
-                                           "2 bad input, 3 limit without plan, 130/143 stopped by "
-                                           "Ctrl-C/SIGTERM with the plan so far)");
+                                           "2 bad input, 3 limit without plan, 8 optimal and 9 infeasible only under "
+                                           "the restrictions the summary names, 130/143 stopped by Ctrl-C/SIGTERM with "
+                                           "the plan so far)");
   addMissionOptions(*cmd, args->mission);
   cmd->add_option("--config", args->config, "options file: TOML (see --print-options) or an upstream TemPl configuration XML");
   cmd->add_option("--weights", args->weights, "cost weights alpha,beta,epsilon (default 1,-100,-10)");

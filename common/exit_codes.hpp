@@ -18,6 +18,11 @@ enum class ExitCode : int {
   /// interruption (128 + the signal number, as a shell reports a killed command)
   Interrupted = 130,
   Terminated = 143,
+  /// solve: a verified plan, best only among the plans the named restrictions leave (a better plan
+  /// may exist outside them; docs/plan-format.md "Restrictions")
+  RestrictedOptimal = 8,
+  /// solve: no plan within the named restrictions; the mission may still have one
+  RestrictedInfeasible = 9,
 };
 
 }  // namespace redplan

@@ -118,7 +118,10 @@ class DeletionFilter {
     ++calls_;
     const auto result = solve(created.mission, o);
     Answer a = Answer::Unknown;
-    if (result.status == SolveStatus::Infeasible) a = Answer::Infeasible;
+    // Under a restriction of the model the conflict is one within that restriction (the summary of
+    // solve names it); that is still what the user needs to see first.
+    if (result.status == SolveStatus::Infeasible || result.status == SolveStatus::InfeasibleUnderRestriction)
+      a = Answer::Infeasible;
     else if (result.best) a = Answer::Feasible;
     if (progress_)
       progress_(fmt::format("explain {}: without {}: {}", step, what,

@@ -210,6 +210,10 @@ std::vector<OptionSpec> buildTable() {
                      REDPLAN_REF(search.lnsMaxGrowth), 1, 1e6));
   t.push_back(boolOpt({"search.random-tie-break", "", "break variable-selection ties at random (seeded)", ""},
                       REDPLAN_REF(search.randomTieBreak)));
+  t.push_back(boolOpt({"search.payload-affinity", "",
+                       "staged branching: a payload is first kept off requirements its carriers do not serve, a carrier "
+                       "first goes where a payload fixed to leave its location needs one", ""},
+                      REDPLAN_REF(search.payloadAffinity)));
   t.push_back(choiceOpt({"search.branching", "branching",
                          "branchers: staged (compositions, agents, routes layer by layer), model-default, or "
                          "staged-agent-routes (routes agent by agent, immobile ones from the transport flow)", ""},
@@ -272,6 +276,10 @@ std::vector<OptionSpec> buildTable() {
                       REDPLAN_REF(model.minEfficacy), 0, 1));
   t.push_back(intOpt({"model.cost-resolution", "", "integer cost units per unit of the real cost", ""},
                      REDPLAN_REF(model.costResolution), 10, 1e8));
+  t.push_back(intOpt({"model.max-orders", "",
+                      "search every timepoint order the temporal network allows when there are at most this many "
+                      "(0: one order only, named as a restriction)", ""},
+                     REDPLAN_REF(model.maxOrders), 0, 100000));
   t.push_back(intOpt({"model.max-size", "", "do not post models estimated above this many variables and reified "
                       "arrivals (0 = no limit; docs/design/model.md \"Model size\")", ""},
                      REDPLAN_REF(model.maxModelSize), 0, kNoMax));

@@ -31,6 +31,9 @@ struct ModelOptions {
   /// efficacy axis with allow-partial.
   double minEfficacy = 0;
   int costResolution = 1000000;  ///< cost units per unit of the real-valued cost (docs/design/model.md)
+  /// Search every timepoint order the network allows (one search per linear extension, sharing the
+  /// incumbent) when there are at most this many; above, one order only (a named restriction).
+  int maxOrders = 24;
   /// Refuse to post a model whose estimate (cp/model/model_size.hpp) exceeds this; 0 = no limit.
   long long maxModelSize = 2000000;
   FlowCheck flowCheck = FlowCheck::Leaves;  ///< transport flow check (docs/design/model.md)
