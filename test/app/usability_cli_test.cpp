@@ -166,10 +166,10 @@ TEST_SUITE("app") {
     const auto file = kMissionsDir / "tiny" / "infeasible-in-time.xml";
     const std::string xml = slurp(file);
     const Run text = runRedplan("solve " + file.string() + " --time-limit 30");
-    CHECK(text.code == 1);
+    CHECK((text.code == 1 || text.code == 9));  // infeasible, or infeasible within the model's restrictions
     CHECK(text.out.find("why infeasible: these 2 mission elements cannot hold together") != std::string::npos);
     const Run json = runRedplan("solve " + file.string() + " --time-limit 30 --json");
-    CHECK(json.code == 1);
+    CHECK((json.code == 1 || json.code == 9));
     const auto j = nlohmann::json::parse(json.out);
     REQUIRE(j["explanation"].size() == 2);
     CHECK(j["explanation"][0]["kind"] == "requirement");
@@ -284,7 +284,8 @@ TEST_SUITE("app") {
     CHECK(check.out.find("transterra.toml") != std::string::npos);
     CHECK(runRedplan("verify " + mission + " " + plan + c).code == 0);
     CHECK(runRedplan("analyse " + mission + " " + plan + c).code == 0);
-    CHECK(runRedplan("solve " + mission + c + " --time-limit 20").code == 0);
+    const int solved = runRedplan("solve " + mission + c + " --time-limit 20").code;
+    CHECK((solved == 0 || solved == 8));  // a plan (optimal, or optimal within the model's restrictions)
     CHECK(runRedplan("om show http://www.rock-robotics.org/2015/12/projects/TransTerrA" + c).code == 0);
     fs::remove(catalog);
   }
@@ -304,7 +305,7 @@ TEST_SUITE("app") {
     const auto model = (kMissionsDir / "orgmodels" / "paper-example.toml").string();
     CHECK(runRedplan("check " + mission.string()).code == 2);  // the mission's own model cannot be found
     const Run solve = runRedplan("solve " + mission.string() + " --om " + model + " --time-limit 20 --out " + plan.string());
-    REQUIRE(solve.code == 0);
+    REQUIRE((solve.code == 0 || solve.code == 8));
     const auto j = nlohmann::json::parse(slurp(plan));
     CHECK(j["organization_model"]["iri"] == "http://redplan.example.org/orgmodels/paper-example");
     CHECK(fs::equivalent(fs::path(j["organization_model"]["file"].get<std::string>()), model));

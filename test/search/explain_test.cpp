@@ -54,7 +54,8 @@ Outcome solveSpec(const cp::Mission& base, const cp::MissionSpec& spec) {
   REQUIRE(created.mission);
   const auto r = search::solve(created.mission, quick());
   if (r.best) return Outcome::Plan;
-  return r.status == search::SolveStatus::Infeasible ? Outcome::NoPlan : Outcome::Unknown;
+  const bool none = r.status == search::SolveStatus::Infeasible || r.status == search::SolveStatus::InfeasibleUnderRestriction;
+  return none ? Outcome::NoPlan : Outcome::Unknown;
 }
 
 /// The elements of the explanation with the start requirements have no plan, and without any one of
@@ -139,7 +140,8 @@ TEST_SUITE("search") {
       const std::string close = "    </temporal-constraints>";
       g.xml.insert(g.xml.find(close), "      <duration max=\"60\"><from>t1</from><to>t2</to></duration>\n");
       const auto m = loadText(g.xml, "tiny-" + std::to_string(seed) + ".xml");
-      if (search::solve(m, quick()).status != search::SolveStatus::Infeasible) continue;
+      const auto status = search::solve(m, quick()).status;
+      if (status != search::SolveStatus::Infeasible && status != search::SolveStatus::InfeasibleUnderRestriction) continue;
       CAPTURE(seed);
       ++infeasible;
       checkCertificate(*m);
