@@ -110,6 +110,15 @@ std::vector<std::string> CampaignRunner::solveArgv(const Job& j) const {
   return a;
 }
 
+/// Exit codes of a solve that ended normally (common/exit_codes.hpp): a plan (0, or 8 when it is
+/// best only within named restrictions), no plan proved (1, or 9 within restrictions), a limit (3).
+static bool isAnswer(int code) {
+  for (ExitCode c : {ExitCode::Ok, ExitCode::NegativeResult, ExitCode::LimitNoPlan, ExitCode::RestrictedOptimal,
+                     ExitCode::RestrictedInfeasible})
+    if (code == static_cast<int>(c)) return true;
+  return false;
+}
+
 /// Turn the solve process's outcome and output into the record's status, cause and figures.
 void CampaignRunner::finishSolve(Job& j, const ProcessOutcome& o) {
   json& r = j.record;
@@ -135,7 +144,7 @@ void CampaignRunner::finishSolve(Job& j, const ProcessOutcome& o) {
     status = "timeout";
     cause = fmt::format("killed after {:.1f} s wall-clock (time limit {} s + grace {} s)", o.wallSeconds,
                         c_.timeLimit, c_.killGrace);
-  } else if (o.signal != 0 || (o.exitCode != 0 && o.exitCode != 1 && o.exitCode != 3)) {
+  } else if (o.signal != 0 || !isAnswer(o.exitCode)) {
     // Died (signal, internal error, loader failure) or gave up on bad input for want of memory.
     const bool oom = outOfMemory(err, o, mem);
     if (o.exitCode == 2 && !oom) {

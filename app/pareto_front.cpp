@@ -52,6 +52,7 @@ ParetoFront computeFront(const std::shared_ptr<const cp::Mission>& mission, cons
     o.model.semantics.beta = s.efficacyAxis ? -static_cast<double>(R) / o.model.costResolution : 0;
     int found = 0;
     std::string reason = "complete";
+    bool restricted = false;
     // Efficacy levels from all requirements down; one level (no restriction) without that axis.
     for (int k = s.efficacyAxis ? R : 0; k >= (s.efficacyAxis ? 1 : 0) && reason == "complete"; --k) {
       o.model.minEfficacy = s.efficacyAxis ? static_cast<double>(k) / R : 0;
@@ -64,6 +65,10 @@ ParetoFront computeFront(const std::shared_ptr<const cp::Mission>& mission, cons
         o.model.minSafety = static_cast<double>(next) / K;
         const auto r = search::solve(mission, o);
         if (r.status == search::SolveStatus::Infeasible) break;  // this level is complete
+        if (r.status == search::SolveStatus::InfeasibleUnderRestriction) {
+          restricted = true;  // complete only among the plans the restrictions leave
+          break;
+        }
         if (!r.best) {
           reason = "limit";
           break;
@@ -94,6 +99,7 @@ ParetoFront computeFront(const std::shared_ptr<const cp::Mission>& mission, cons
         }
       }
     }
+    if (restricted && (reason == "complete" || reason == "saf-1")) reason += "-under-restriction";
     front.ends.push_back({psi, reason});
   }
   markDominated(front.points);

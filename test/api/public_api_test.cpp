@@ -30,9 +30,14 @@ class Host : public redplan::MissionSpace {
 };
 
 /// The plan as JSON without what differs between producers of the same plan (statistics,
-/// status, bound, gap).
+/// status, bound, gap, and the run's restrictions, caps and organisation model, which
+/// search::solve records).
 std::string comparable(redplan::Plan plan) {
   plan.statistics = {};
+  plan.modelIri.clear();
+  plan.modelFile.clear();
+  plan.restrictions.clear();
+  plan.caps.reset();
   plan.status = redplan::cp::PlanStatus::Feasible;
   plan.cost.bound.reset();
   plan.cost.gap.reset();

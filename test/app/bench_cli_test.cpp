@@ -100,7 +100,7 @@ std::map<std::string, std::string> statuses(const fs::path& dir) {
 }  // namespace
 
 TEST_SUITE("app") {
-TEST_CASE("bench cli: a -j 2 campaign records one verified run each; two merged shards equal it; report counts match") {
+TEST_CASE("bench cli: a -j 2 campaign records one verified run each, two merged shards equal it, report counts match") {
   const bool corpus = redplan::test::corpusAvailable();
   if (!corpus) MESSAGE("SKIPPED (corpus part): corpus not found at " << kCorpusDir << "; tiny missions only");
   const fs::path campaign = scratch("campaign.toml");
@@ -122,8 +122,10 @@ TEST_CASE("bench cli: a -j 2 campaign records one verified run each; two merged 
                           "peak_mb", "trace"})
       CHECK(rec.contains(k));
     const std::string status = rec["status"];
-    CHECK((status == "optimal" || status == "feasible" || status == "infeasible"));
-    if (status == "infeasible") {
+    // exact answers, or the same answers within the layered model's named restrictions
+    CHECK((status == "optimal" || status == "optimal-under-restriction" || status == "feasible" ||
+           status == "infeasible" || status == "infeasible-under-restriction"));
+    if (status == "infeasible" || status == "infeasible-under-restriction") {
       CHECK(rec["plan"].is_null());
       continue;
     }
@@ -240,7 +242,7 @@ TEST_CASE("bench cli: --resume after a killed campaign runs only the missing run
   CHECK(records(dir).size() == total);
 }
 
-TEST_CASE("bench cli: a crash, a hang and an out-of-memory run are recorded with their cause; the campaign ends") {
+TEST_CASE("bench cli: a crash, a hang and an out-of-memory run are recorded with their cause, the campaign ends") {
   // A stand-in solver: seed 1 dies of SIGSEGV, seed 2 hangs, seed 3 is the real redplan.
   const fs::path fake = scratch("fake-redplan.sh");
   write(fake, "#!/bin/sh\ncase \" $* \" in\n  *\" --seed 1 \"*) kill -SEGV $$ ;;\n  *\" --seed 2 \"*) sleep 60 ;;\n"
@@ -262,7 +264,7 @@ TEST_CASE("bench cli: a crash, a hang and an out-of-memory run are recorded with
   CHECK(bySeed[2]["status"] == "timeout");
   CHECK(bySeed[2]["cause"].get<std::string>().find("killed after") != std::string::npos);
   CHECK(bySeed[2]["wall_s"].get<double>() < 30);
-  CHECK(bySeed[3]["status"] == "optimal");
+  CHECK((bySeed[3]["status"] == "optimal" || bySeed[3]["status"] == "optimal-under-restriction"));
   CHECK(bySeed[3]["verified"] == true);
 
   // A memory limit far below what the solver needs: recorded as memout, the campaign goes on.
@@ -312,7 +314,7 @@ TEST_CASE("bench cli: [[generate]] families are made by redplan generate and ben
     CAPTURE(rec.dump());
     CHECK(fs::exists(dir / rec["mission"].get<std::string>()));
     // solvable by construction: a plan within the limit, and it verifies
-    CHECK((rec["status"] == "optimal" || rec["status"] == "feasible"));
+    CHECK((rec["status"] == "optimal" || rec["status"] == "optimal-under-restriction" || rec["status"] == "feasible"));
     CHECK(rec["verified"] == true);
   }
 }

@@ -124,7 +124,7 @@ TEST_CASE("cli robustness: a second SIGINT ends solve at once with exit 130") {
 TEST_CASE("cli robustness: verify on the plan file of an infeasible mission has nothing to verify (exit 5)") {
   const fs::path plan = tempPath("infeasible.json");
   CliRun s = runRedplan("solve " + tiny("infeasible-in-time.xml") + " --out " + quoted(plan));
-  REQUIRE(s.code == 1);
+  REQUIRE((s.code == 1 || s.code == 9));  // infeasible, exactly or within the model's restrictions
   CliRun v = runRedplan("verify " + tiny("infeasible-in-time.xml") + " " + quoted(plan));
   CHECK(v.code == 5);
   CHECK(v.out.find("valid") == std::string::npos);

@@ -32,7 +32,7 @@ fs::path temp(const std::string& name) {
 
 TEST_SUITE("app") {
 
-TEST_CASE("generate: the mission checks and the witness verifies; bad input exits 2 without files") {
+TEST_CASE("generate: the mission checks and the witness verifies, bad input exits 2 without files") {
   const auto mission = temp("m.xml"), plan = temp("w.json");
   const std::string sizes = "--mobile 3 --payloads 8 --sites 4 --requirements 8 --seed 5 --coords moon --functionalities";
   REQUIRE(run("generate " + sizes + " -o " + mission.string() + " --plan " + plan.string()) == 0);

@@ -83,8 +83,11 @@ TEST_CASE("pareto cli: redundant-survey gives >= 3 non-dominated verified points
   }
   CHECK(eMax > eMin);
   CHECK(sMax > sMin);
-  // Every sweep ended by a proof (tiny mission): the next SAF level was infeasible or SAF reached 1.
-  for (const auto& s : front["sweeps"]) CHECK((s["end"] == "complete" || s["end"] == "saf-1"));
+  // Every sweep ended by a proof (tiny mission): the next SAF level was infeasible or SAF reached 1,
+  // exactly or within the layered model's restrictions (then the sweep says so).
+  for (const auto& s : front["sweeps"])
+    CHECK((s["end"] == "complete" || s["end"] == "saf-1" || s["end"] == "complete-under-restriction" ||
+           s["end"] == "saf-1-under-restriction"));
   for (const char* f : {"front.md", "front.csv", "front.svg", "front.png"}) {
     CAPTURE(f);
     CHECK(fs::file_size(dir / f) > 100);

@@ -303,8 +303,9 @@ TEST_CASE("view: a latitude/longitude corpus mission renders") {
   }
   const fs::path mission = kCorpusDir / "templ/test/data/scenarios/should_succeed/0.xml";
   const fs::path plan = scratch("corpus0.json"), page = scratch("corpus0.html");
-  REQUIRE(shell(redplanCmd("solve " + mission.string() + " --time-limit 2 --out " + plan.string() + " --view " +
-                        page.string() + " 2>/dev/null")).code == 0);
+  const int solved = shell(redplanCmd("solve " + mission.string() + " --time-limit 2 --out " + plan.string() +
+                                      " --view " + page.string() + " 2>/dev/null")).code;
+  REQUIRE((solved == 0 || solved == 8));  // a plan: exit 0, or 8 when best only under the model's restrictions
   const Browsed b = browse(exe, page);
   checkPageAgainstPlan(b, mission, plan);
   CHECK(b.dom.find("latitude/longitude") != std::string::npos);

@@ -28,7 +28,10 @@ route() {  # route PLAN AGENT
     inside && /"location":/ { gsub(/[",]/, "", $2); print $2 }' "$1"
 }
 
-"$prefix/bin/redplan" solve "$mission" --strategy bab --time-limit 30 --out "$tmp/free.json" >/dev/null 2>&1
+# A plan is exit 0, or 8 when it is best only within the layered model's restrictions.
+rc=0
+"$prefix/bin/redplan" solve "$mission" --strategy bab --time-limit 30 --out "$tmp/free.json" >/dev/null 2>&1 || rc=$?
+[ "$rc" -eq 0 ] || [ "$rc" -eq 8 ] || { echo "FAIL: redplan solve exited $rc"; exit 1; }
 route "$tmp/free.json" CoyoteIII#0 | grep -qx siteA \
   || { echo "FAIL: redplan's optimum no longer sends CoyoteIII#0 to siteA; pick another side constraint"; exit 1; }
 

@@ -123,7 +123,7 @@ TEST_SUITE("orgmodel") {
     CHECK(text.out.find("MoveTo: 2") != std::string::npos);
   }
 
-  TEST_CASE("om convert cli: OWL to TOML and back; bad input writes nothing") {
+  TEST_CASE("om convert cli: OWL to TOML and back, bad input writes nothing") {
     const auto dir = std::filesystem::temp_directory_path() / ("redplan-convert-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     const auto out = dir / "transterra.toml";

@@ -36,14 +36,14 @@ TEST_SUITE("orgmodel") {
     CHECK_FALSE(isTransportProviderType(m, S("BaseCamp")));
   }
 
-  TEST_CASE("upstream behaviour: property lookup agrees with the named accessor; derived energy > 0") {
+  TEST_CASE("upstream behaviour: property lookup agrees with the named accessor, derived energy > 0") {
     const auto& m = *test::transterra();
     const auto p = pool({{"Sherpa", 1}, {"Payload", 2}});
     CHECK(propertyValue(m, p, vocab::kMass) == compositeProperties(m, p).mass);
     CHECK(propertyValue(m, pool({{"Sherpa", 1}}), vocab::kEnergyCapacity) > 0.0);
   }
 
-  TEST_CASE("upstream behaviour: two Sherpas have twice the resources of one; Payload has requirements to offer") {
+  TEST_CASE("upstream behaviour: two Sherpas have twice the resources of one, Payload has requirements to offer") {
     const auto& m = *test::transterra();
     const auto one = resourcesOf(m, pool({{"Sherpa", 1}}));
     const auto two = resourcesOf(m, pool({{"Sherpa", 2}}));

@@ -93,7 +93,7 @@ TEST_SUITE("cp/mission") {
     CHECK(hasWarning(r.diagnostics, "1 of 3 Box agents are in no start requirement"));
   }
 
-  TEST_CASE("mission: with...() variants are new validated missions; the original is unchanged") {
+  TEST_CASE("mission: with...() variants are new validated missions, the original is unchanged") {
     const auto r = Mission::create(spec(), model());
     REQUIRE(r.mission);
     const auto more = r.mission->withPoolCount(kBox, 5);

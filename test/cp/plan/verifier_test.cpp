@@ -104,7 +104,7 @@ TEST_SUITE("cp/plan") {
     CHECK(seen >= 4);
   }
 
-  TEST_CASE("verifier: a plan with its recomputed score verifies; a wrong cost is a score mismatch") {
+  TEST_CASE("verifier: a plan with its recomputed score verifies, a wrong cost is a score mismatch") {
     auto mission = loadTiny("relay-three-sites");
     Plan plan = loadTinyPlan("relay-three-sites");
     const auto s = scorePlan(*mission, plan, plan.options);
