@@ -19,8 +19,18 @@ status=0
 command -v minizinc >/dev/null || { echo "minizinc not installed (scripts/install-deps.sh)"; exit 1; }
 
 # agree NAME WHAT REDPLAN_STATUS REDPLAN_COST MINIZINC_OUTPUT_FILE
+# The export is the layered model itself, so a restricted answer of redplan (one leg per gap) is
+# the answer the export must give too, unless the mission allows several timepoint orders:
+# redplan solve searches them all, the export writes one (docs/embedding.md "Limits"), so those
+# missions (PARTIAL_ORDER) are skipped.
+PARTIAL_ORDER="partial-order-visits-a partial-order-visits-b"
 agree() {
   local name=$1 what=$2 st=$3 cost=$4 out=$5
+  case " $PARTIAL_ORDER " in *" $name "*) echo "skip $name ($what): several timepoint orders, the export writes one"; return ;; esac
+  case "$st" in
+    optimal-under-restriction) grep -q '"timepoint-order"' "$tmp/$name.json" || st=optimal ;;
+    infeasible-under-restriction) grep -q '"timepoint-order"' "$tmp/$name.json" || st=infeasible ;;
+  esac
   if [ "$st" = optimal ]; then
     local score
     score=$(sed -n 's/^score: //p' "$out" | tail -1)
@@ -47,6 +57,13 @@ for mission in "$src"/missions/tiny/*.xml; do
   "$build/redplan" export-mzn "$mission" -o "$tmp/$name.mzn" 2>"$tmp/$name.export.err" \
     || { echo "FAIL $name: export-mzn failed"; cat "$tmp/$name.export.err"; status=1; continue; }
   minizinc --solver redplan -c "$tmp/$name.mzn" --fzn "$tmp/$name.fzn" --ozn "$tmp/$name.ozn" 2>/dev/null
+  # A model the MiniZinc compiler already finds inconsistent (an unprovidable requirement: no
+  # admissible composition) compiles to one false constraint; there is no call to look for.
+  if grep -qx "constraint bool_eq(false,true);" "$tmp/$name.fzn"; then
+    timeout 300 minizinc --solver redplan "$tmp/$name.mzn" >"$tmp/$name.redplan.out" 2>&1
+    agree "$name" "minizinc --solver redplan, inconsistent at compile time" "$st" "$cost" "$tmp/$name.redplan.out"
+    continue
+  fi
   # Every global the export calls reaches the FlatZinc as a call; some are called always.
   for g in reliability transport_capacity energy_bound route_presence leg_timing; do
     grep -q "redplan_$g(" "$tmp/$name.mzn" || { echo "FAIL $name: the export does not call redplan_$g"; status=1; }
