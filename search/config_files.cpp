@@ -7,9 +7,11 @@
 #include <pugixml.hpp>
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include "search/planner_options.hpp"
 
@@ -83,9 +85,15 @@ const std::map<std::string, std::string>& ignoredTemplKeys() {
   return m;
 }
 
+/// A key of an upstream configuration that redplan does not apply: where it is and why.
+struct IgnoredKey {
+  SourcePos pos;
+  std::string text;  ///< "'key' ignored: reason" or "'key' has no meaning in redplan"
+};
+
 void walkTempl(const std::string& file, const std::string& text, const pugi::xml_node& node,
                const std::string& path, PlannerOptions& options, Diagnostics& diags,
-               std::map<std::string, bool>& bounded) {
+               std::map<std::string, bool>& bounded, std::vector<IgnoredKey>& ignoredKeys) {
   bool hasElementChild = false;
   for (auto child : node.children())
     if (child.type() == pugi::node_element) hasElementChild = true;
@@ -109,15 +117,15 @@ void walkTempl(const std::string& file, const std::string& text, const pugi::xml
     }
     auto ignored = ignoredTemplKeys().find(path);
     if (ignored != ignoredTemplKeys().end())
-      diags.warning(pos, fmt::format("TemPl key '{}' ignored: {}", path, ignored->second));
+      ignoredKeys.push_back({pos, fmt::format("'{}' ignored: {}", path, ignored->second)});
     else
-      diags.warning(pos, fmt::format("TemPl key '{}' has no meaning in redplan; ignored", path));
+      ignoredKeys.push_back({pos, fmt::format("'{}' has no meaning in redplan", path)});
     return;
   }
   for (auto child : node.children()) {
     if (child.type() != pugi::node_element) continue;
     walkTempl(file, text, child, path.empty() ? child.name() : path + "/" + child.name(), options,
-              diags, bounded);
+              diags, bounded, ignoredKeys);
   }
 }
 
@@ -167,13 +175,36 @@ void loadTemplConfig(const std::filesystem::path& file, PlannerOptions& options,
   }
   pugi::xml_node root = doc.document_element();
   pugi::xml_node tn = root.child("TransportNetwork");
-  if (std::string(root.name()) != "templ-configuration" || !tn) {
+  const std::string rootName = root.name();
+  // Two upstream layouts: the solver's <templ-configuration> always has a <TransportNetwork>;
+  // the GUI's <qxcfg> (its settings store) may be empty or hold only GUI sections.
+  const bool qxcfg = rootName == "qxcfg";
+  if (!qxcfg && (rootName != "templ-configuration" || !tn)) {
     diags.error(positionOf(name, *text, root.offset_debug()),
-                "not a TemPl configuration (expected <templ-configuration><TransportNetwork>)");
+                "not a TemPl configuration (expected <templ-configuration><TransportNetwork> or <qxcfg>)");
     return;
   }
   std::map<std::string, bool> bounded;
-  walkTempl(name, *text, tn, "", options, diags, bounded);
+  std::vector<IgnoredKey> ignoredKeys;
+  if (tn) walkTempl(name, *text, tn, "", options, diags, bounded, ignoredKeys);
+  if (qxcfg) {
+    // Sections beside <TransportNetwork> (templ-gui, ...) configure other upstream programs.
+    for (auto section : root.children()) {
+      if (section.type() != pugi::node_element || section == tn) continue;
+      walkTempl(name, *text, section, section.name(), options, diags, bounded, ignoredKeys);
+    }
+  }
+  // One warning for all keys not applied, at the first of them, so a full upstream file does
+  // not bury the other diagnostics under a line per key.
+  std::stable_sort(ignoredKeys.begin(), ignoredKeys.end(), [](const IgnoredKey& a, const IgnoredKey& b) {
+    return a.pos.line != b.pos.line ? a.pos.line < b.pos.line : a.pos.column < b.pos.column;
+  });
+  if (!ignoredKeys.empty()) {
+    std::string message = fmt::format("{} upstream TemPl key{} not applied:", ignoredKeys.size(),
+                                      ignoredKeys.size() == 1 ? "" : "s");
+    for (const auto& k : ignoredKeys) message += fmt::format("\n  line {}: {}", k.pos.line, k.text);
+    diags.warning(ignoredKeys.front().pos, message);
+  }
   // `bounded = false` means upstream posts equality (no redundancy), whatever the offset says.
   if (auto it = bounded.find("search/options/role-usage/mobile/bounded"); it != bounded.end() && !it->second)
     options.model.psiMobile = 0;
