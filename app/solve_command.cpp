@@ -231,16 +231,16 @@ void printSummary(const search::SolveResult& r, const search::PlannerOptions& o,
   out << "routes:\n";
   for (const auto& a : p.agents) {
     out << "  " << a.agent << ":";
-    for (const auto& s : a.stays)
-      out << fmt::format(" {}@[{:.0f},{}]", s.location, s.arrival,
-                         s.departure ? fmt::format("{:.0f}", *s.departure) : std::string("end"));
+    for (std::size_t i = 0; i < a.stays.size(); ++i)
+      out << (i == 0 ? " " : " -> ") << a.stays[i].location << " "
+          << cp::intervalAndMissionTime(a.stays[i].arrival, a.stays[i].departure);
     out << "\n";
   }
   if (!p.legs.empty()) {
     out << "legs:\n";
     for (const auto& l : p.legs)
-      out << fmt::format("  {} -> {} [{:.0f}, {:.0f}] carriers {}{}\n", l.from, l.to, l.departure, l.arrival,
-                         fmt::join(l.carriers, ","),
+      out << fmt::format("  {} -> {} {} carriers {}{}\n", l.from, l.to,
+                         cp::intervalAndMissionTime(l.departure, l.arrival), fmt::join(l.carriers, ","),
                          l.carried.empty() ? std::string() : fmt::format(" carrying {}", fmt::join(l.carried, ",")));
   }
 }

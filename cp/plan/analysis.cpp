@@ -275,8 +275,7 @@ std::string analysePlan(const Mission& m, const Plan& plan, const SemanticOption
   for (const auto& route : plan.agents) {
     std::string line;
     for (const auto& st : route.stays) {
-      line += (line.empty() ? "" : " -> ") +
-              fmt::format("{} [{}, {}]", st.location, t(st.arrival), st.departure ? t(*st.departure) : std::string("end"));
+      line += (line.empty() ? "" : " -> ") + st.location + " " + intervalAndMissionTime(st.arrival, st.departure);
     }
     double e = 0.0;
     for (const auto& ae : s.agents) {
@@ -288,18 +287,18 @@ std::string analysePlan(const Mission& m, const Plan& plan, const SemanticOption
   if (md) os << "| from | to | departure | arrival | carriers | cargo |\n|---|---|---|---|---|---|\n";
   for (const auto& l : plan.legs) {
     if (md) {
-      os << fmt::format("| {} | {} | {} | {} | {} | {} |\n", l.from, l.to, t(l.departure), t(l.arrival), joined(l.carriers),
-                        joined(l.carried));
+      os << fmt::format("| {} | {} | {} | {} | {} | {} |\n", l.from, l.to, secondsAndMissionTime(l.departure),
+                        secondsAndMissionTime(l.arrival), joined(l.carriers), joined(l.carried));
     } else {
-      os << fmt::format("  {} -> {} [{}, {}] carriers {}; cargo {}\n", l.from, l.to, t(l.departure), t(l.arrival),
-                        joined(l.carriers), joined(l.carried));
+      os << fmt::format("  {} -> {} {} carriers {}; cargo {}\n", l.from, l.to,
+                        intervalAndMissionTime(l.departure, l.arrival), joined(l.carriers), joined(l.carried));
     }
   }
   heading("Reconfigurations");
   if (reconf.empty()) os << (md ? "none\n" : "  none\n");
   for (const auto& r : reconf) {
-    os << fmt::format("{}{} before {} s: {} from {} coalitions, rho {} s\n", md ? "- " : "  ", r.location, t(r.departure),
-                      joined(r.group), r.coalitions, t(r.rho));
+    os << fmt::format("{}{} before {}: {} from {} coalitions, rho {}\n", md ? "- " : "  ", r.location,
+                      secondsAndMissionTime(r.departure), joined(r.group), r.coalitions, secondsAndMissionTime(r.rho));
   }
   if (!report.valid()) {
     heading("Violations");

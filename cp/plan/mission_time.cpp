@@ -24,4 +24,9 @@ std::string secondsAndMissionTime(double seconds) {
   return fmt::format("{} s ({})", seconds, missionTime(seconds));
 }
 
+std::string intervalAndMissionTime(double from, std::optional<double> to) {
+  if (!to) return fmt::format("[{}, end] ({} .. end)", from, missionTime(from));
+  return fmt::format("[{}, {}] ({} .. {})", from, *to, missionTime(from), missionTime(*to));
+}
+
 }  // namespace redplan::cp

@@ -4,6 +4,7 @@
 // output, so that 231700 s reads as 2d 16:21:40 without a calculator.
 #pragma once
 
+#include <optional>
 #include <string>
 
 namespace redplan::cp {
@@ -12,5 +13,8 @@ namespace redplan::cp {
 [[nodiscard]] std::string missionTime(double seconds);
 /// "231700 s (2d 16:21:40)".
 [[nodiscard]] std::string secondsAndMissionTime(double seconds);
+/// "[2101, 5101] (0:35:01 .. 1:25:01)": an interval in seconds and in mission time; without an end
+/// (a route's last stay) "[7503, end] (2:05:03 .. end)".
+[[nodiscard]] std::string intervalAndMissionTime(double from, std::optional<double> to);
 
 }  // namespace redplan::cp
