@@ -34,7 +34,70 @@ bool hazardNonDecreasing(const ModelInstance& in) {
   return true;
 }
 
+/// Every valid plan has agent a at some location at layer k: some requirement active at layer k
+/// needs an agent of a's type in each of its admissible compositions (or by its minimum count),
+/// and a is the only available agent of its type. Without allow-partial every requirement holds.
+bool pinnedAt(const ModelInstance& in, int a, int k, const std::vector<int>& perType) {
+  const int t = in.agent(a).type;
+  const auto ti = static_cast<std::size_t>(t);
+  if (perType[ti] != 1) return false;
+  for (int r = 0; r < in.requirementCount(); ++r) {
+    if (!in.activeAt(r, k)) continue;
+    const auto& req = in.requirement(r);
+    if (req.minCount[ti] >= 1) return true;
+    if (!req.compositions.empty() &&
+        std::all_of(req.compositions.begin(), req.compositions.end(), [&](const std::vector<int>& c) { return c[ti] >= 1; }))
+      return true;
+  }
+  return false;
+}
+
+/// d(a, c) <= d(a, b) + d(b, c) on the instance's locations (a direct leg is never longer).
+bool triangleInequality(const ModelInstance& in) {
+  const std::size_t L = in.locations.size();
+  for (std::size_t a = 0; a < L; ++a)
+    for (std::size_t b = 0; b < L; ++b)
+      for (std::size_t c = 0; c < L; ++c)
+        if (in.distance[a][c] > in.distance[a][b] + in.distance[b][c] + 1e-6 * (1.0 + in.distance[a][c])) return false;
+  return true;
+}
+
+/// The conditions the lone-mover lemmas share (docs/design/model.md, "Exactness"): exactly one
+/// available mobile agent, a move can only cost (alpha >= 0), no arrival is asked for, every
+/// requirement must hold, and the mover is pinned (present somewhere, serving) at every layer
+/// strictly between the first layer and the last layer at which a requirement starts. Returns the
+/// mover's index, or -1.
+int loneMover(const ModelInstance& in) {
+  int mover = -1;
+  for (int a = 0; a < in.agentCount(); ++a) {
+    if (!in.isMobile(a)) continue;
+    if (mover >= 0) return -1;
+    mover = a;
+  }
+  if (mover < 0) return -1;
+  if (in.options.semantics.alpha < 0 || in.options.semantics.allowPartial) return -1;
+  for (const auto& c : in.constraints)
+    if (c.kind == ModelCardinalityConstraint::Kind::MinAccess && c.value > 0) return -1;
+  int lastStart = 0;
+  for (const auto& r : in.requirements) lastStart = std::max(lastStart, in.layerOf(r.from));
+  const auto perType = in.agentsPerType();
+  for (int k = 1; k < lastStart; ++k)
+    if (!pinnedAt(in, mover, k, perType)) return -1;
+  return mover;
+}
+
 }  // namespace
+
+bool loneMoverLemmaHolds(const ModelInstance& in) {
+  if (loneMover(in) < 0 || !triangleInequality(in)) return false;
+  // Nothing worth carrying: no immobile agent can serve a requirement away from its start.
+  for (const auto& a : in.agents) {
+    if (in.types[static_cast<std::size_t>(a.type)].mobile) continue;
+    for (const auto& r : in.requirements)
+      if (!r.start && r.location != a.start && canServe(in, a.type, r)) return false;
+  }
+  return true;
+}
 
 bool stationaryLemmaHolds(const ModelInstance& in) {
   // Nothing mobile: every leg needs a mobile carrier, so no valid plan has one.
@@ -86,7 +149,17 @@ std::vector<SearchRestriction> searchRestrictions(const ModelInstance& in, Order
                                              : fmt::format("one of {} orders", count),
                                in.options.maxOrders)});
   }
-  if (!stationaryLemmaHolds(in)) {
+  bool oneLegExact = stationaryLemmaHolds(in) || loneMoverLemmaHolds(in);
+  if (coverage.allExtensions && oneLegExact && !order.unique()) {
+    // Every order is searched with its own layer order; the lemma must hold in each of them.
+    order.forEachExtension([&](const std::vector<int>& classOrder) {
+      ModelInstance copy = in;
+      copy.layerOrder = order.layerOrder(classOrder);
+      oneLegExact = stationaryLemmaHolds(copy) || loneMoverLemmaHolds(copy);
+      return oneLegExact;
+    });
+  }
+  if (!oneLegExact) {
     out.push_back({"one-leg-per-gap",
                    "at most one leg per agent between consecutive timepoints: no leg spans a timepoint, and the "
                    "agents making the same move between two timepoints are charged rho as one group"});

@@ -28,6 +28,15 @@ struct OrderCoverage {
 /// way one leg per gap loses nothing.
 [[nodiscard]] bool stationaryLemmaHolds(const ModelInstance& in);
 
+/// Lemma "lone mover" (docs/model.md): exactly one available agent is mobile, alpha >= 0, no
+/// min-access constraint, no allow-partial, no immobile agent can serve away from its start, the
+/// distances obey the triangle inequality, and the mover is pinned (must serve something) at every
+/// layer between the first and the last layer at which a requirement starts. Then every valid plan
+/// becomes a layered plan of no higher cost: legs arriving after the last requirement start are
+/// dropped, no remaining leg spans a timepoint, and the legs between two timepoints are replaced by
+/// one direct leg.
+[[nodiscard]] bool loneMoverLemmaHolds(const ModelInstance& in);
+
 /// Lemma "horizon" (docs/model.md): the cost cannot fall when a gap grows (alpha >= 0,
 /// epsilon <= 0, every failure model with a non-decreasing hazard), and the longest gap-minimal
 /// layered plan fits the horizon bound. Then the bound cuts no optimal layered plan.

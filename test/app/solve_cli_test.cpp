@@ -134,7 +134,7 @@ TEST_CASE("solve cli: a proved infeasible mission exits 1 and writes status infe
 
 TEST_CASE("solve cli: no plan within the model's restrictions exits 9, never 'infeasible'") {
   const fs::path plan = tempFile("restricted_infeasible.json");
-  Run r = runRedplan("solve " + tiny("infeasible-in-time.xml") + " --time-limit 30 --json --out " + plan.string());
+  Run r = runRedplan("solve " + tiny("carriers-too-few.xml") + " --time-limit 30 --json --out " + plan.string());
   CHECK(r.code == 9);
   auto j = nlohmann::json::parse(r.out);
   CHECK(j["status"] == "infeasible-under-restriction");

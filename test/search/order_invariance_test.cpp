@@ -140,7 +140,9 @@ TEST_CASE("order invariance: the issue's two renumbered partial-order missions g
     const auto r = search::solve(loaded.mission, babOptions());
     REQUIRE(r.best);
     CHECK_FALSE(namesOrder(r));
-    CHECK((r.status == search::exhaustedStatus(true, r.restrictions)));
+    // The lone-mover lemma holds in every order, so the answer is exact (issue 10, must show).
+    CHECK(r.restrictions.empty());
+    CHECK((r.status == search::SolveStatus::Optimal));
     CHECK(cp::verifyPlan(*loaded.mission, *r.best, r.best->options).valid());
     // C (1 km) first, then B: the Sherpa's 20002 s route of the hand-written plan.
     CHECK(r.best->cost.energyKwh == doctest::Approx(0.667).epsilon(2e-3));

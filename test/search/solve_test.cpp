@@ -111,10 +111,11 @@ TEST_CASE("solve: solvable tiny missions end optimal under the named leg restric
 }
 
 TEST_CASE("solve: infeasible tiny missions say infeasible only where the model is exact") {
-  // no-carrier: nothing is mobile, so no plan has a leg (stationary lemma): exact. The others
-  // need moves, and the layered model's one leg per gap is a named restriction there.
+  // no-carrier: nothing is mobile, so no plan has a leg (stationary lemma): exact. infeasible-in-time:
+  // one SherpaTT that must reach the site alone (lone-mover lemma): exact. carriers-too-few needs
+  // payloads carried, and the layered model's one leg per gap is a named restriction there.
   for (auto [file, exact] : {std::pair{std::string("carriers-too-few.xml"), false}, std::pair{std::string("no-carrier.xml"), true},
-                             std::pair{std::string("infeasible-in-time.xml"), false}}) {
+                             std::pair{std::string("infeasible-in-time.xml"), true}}) {
     auto mission = loadTiny(file);
     for (Strategy st : kStrategies) {
       INFO(file, " ", std::string(toString(st)));

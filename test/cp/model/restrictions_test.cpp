@@ -47,7 +47,7 @@ TEST_CASE("restrictions: none where nothing can move (one location, or nothing m
 
 TEST_CASE("restrictions: one leg per gap is named wherever an agent may move") {
   for (const char* file : {"one-rover-one-payload.xml", "ferry-three-basecamps.xml", "relay-three-sites.xml",
-                           "two-rovers-image.xml", "infeasible-in-time.xml"}) {
+                           "two-rovers-image.xml"}) {
     CAPTURE(file);
     const auto in = instanceOf(file);
     CHECK_FALSE(stationaryLemmaHolds(*in));
@@ -58,11 +58,30 @@ TEST_CASE("restrictions: one leg per gap is named wherever an agent may move") {
 TEST_CASE("restrictions: the order of unordered timepoints is named with the number of orders") {
   const auto in = instanceOf("partial-order-visits-a.xml");
   const auto rs = searchRestrictions(*in);
-  CHECK(ids(rs) == "timepoint-order,one-leg-per-gap");
+  // One SherpaTT that every requirement needs: the lone-mover lemma holds in every order.
+  CHECK(ids(rs) == "timepoint-order");
   CHECK(rs[0].text.find("one of 6 orders") != std::string::npos);
   OrderCoverage all;
   all.allExtensions = true;
-  CHECK(ids(searchRestrictions(*in, all)) == "one-leg-per-gap");
+  CHECK(ids(searchRestrictions(*in, all)).empty());
+}
+
+TEST_CASE("restrictions: the lone-mover lemma needs one pinned mobile agent and nothing worth carrying") {
+  CHECK(loneMoverLemmaHolds(*instanceOf("partial-order-visits-a.xml")));
+  // The SherpaTT alone must reach the site (the payload stays): its infeasibility is exact.
+  CHECK(loneMoverLemmaHolds(*instanceOf("infeasible-in-time.xml")));
+  CHECK(ids(searchRestrictions(*instanceOf("infeasible-in-time.xml"))).empty());
+  // A payload that must be carried to a site: several trips could pay, the lemma does not apply.
+  CHECK_FALSE(loneMoverLemmaHolds(*instanceOf("one-rover-one-payload.xml")));
+  CHECK_FALSE(loneMoverLemmaHolds(*instanceOf("ferry-three-basecamps.xml")));
+  // Two mobile agents may move asynchronously.
+  CHECK_FALSE(loneMoverLemmaHolds(*instanceOf("two-rovers-image.xml")));
+  ModelOptions rewarded;
+  rewarded.semantics.alpha = -1;  // energy rewarded: a pointless leg could pay
+  CHECK_FALSE(loneMoverLemmaHolds(*instanceOf("partial-order-visits-a.xml", rewarded)));
+  ModelOptions partial;
+  partial.semantics.allowPartial = true;  // a dropped requirement does not pin the mover
+  CHECK_FALSE(loneMoverLemmaHolds(*instanceOf("partial-order-visits-a.xml", partial)));
 }
 
 TEST_CASE("restrictions: the horizon cap is named when the cost could fall as a gap grows, or the cap is too small") {
