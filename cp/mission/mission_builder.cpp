@@ -272,12 +272,16 @@ void MissionBuilder::warnTimepoints() {
   for (const auto& r : m_->requirements_)
     if (r.start && (!first || r.pos.line < first->pos.line)) first = &r;
   if (!first) return;
+  std::vector<std::string> allNames;
+  for (const auto& t : m_->timepoints_) allNames.push_back(t.name);
   for (const auto& r : m_->requirements_)
     if (r.start && r.from != first->from)
-      diags_.warning(r.pos, fmt::format("requirement {} starts at timepoint '{}', which no temporal constraint orders "
+      // A misspelt timepoint (T2 for t2) is unordered and lands here: suggest the one meant.
+      diags_.warning(r.pos, fmt::format("requirement {} starts at timepoint '{}'{}, which no temporal constraint orders "
                                         "after the mission start '{}': it is read as a start requirement (it says "
                                         "where agents start and is not scored in SAF); add '{} < {}' if it is a task",
                                         r.fileIds.front(), m_->timepoints_[r.from.index()].name,
+                                        didYouMean(m_->timepoints_[r.from.index()].name, allNames),
                                         m_->timepoints_[first->from.index()].name,
                                         m_->timepoints_[first->from.index()].name,
                                         m_->timepoints_[r.from.index()].name));

@@ -7,30 +7,14 @@
 #include "cp/plan/plan_loading.hpp"
 #include "cp/plan/tidy.hpp"
 #include "cp/plan/verifier.hpp"
-#include "test_paths.hpp"
+#include "test/cp/plan/tiny_plans.hpp"
 
 using namespace redplan;
 using namespace redplan::cp;
 
 namespace {
-
-std::shared_ptr<const Mission> loadRoverMission() {
-  MissionSource src;
-  src.missionFile = (test::kMissionsDir / "tiny" / "one-rover-one-payload.xml").string();
-  auto r = loadMissionFor(src, {});
-  INFO(r.diagnostics.format());
-  REQUIRE(r.mission);
-  return r.mission;
-}
-
-Plan loadRoverPlan() {
-  Diagnostics d;
-  auto p = readPlanFile(test::kMissionsDir / "tiny" / "one-rover-one-payload.plan.json", d);
-  INFO(d.format());
-  REQUIRE(p);
-  return *p;
-}
-
+std::shared_ptr<const Mission> loadRoverMission() { return test::loadTinyMission("one-rover-one-payload"); }
+Plan loadRoverPlan() { return test::loadTinyPlan("one-rover-one-payload"); }
 }  // namespace
 
 TEST_SUITE("cp/plan") {
