@@ -222,7 +222,28 @@
   const badges = document.getElementById('badges');
   const status = String(plan.status);
   const statusClass = { optimal: 'good', feasible: 'neutral', infeasible: 'bad', unknown: 'bad' }[status] || 'neutral';
-  html('span', { class: 'badge ' + statusClass, id: 'status' }, badges, status);
+  const restrictions = plan.restrictions || [];
+  html('span', { class: 'badge ' + statusClass, id: 'status' }, badges,
+    status + (restrictions.length ? ' (' + restrictions.length + ' restriction' + (restrictions.length === 1 ? '' : 's') + ')' : ''));
+  // A status "under restriction" claims optimality (or infeasibility) only among the plans the
+  // search's restrictions leave: say which, as the plan file records them, and the psi caps.
+  if (restrictions.length || plan.caps) {
+    const box = document.getElementById('restrictions');
+    box.hidden = false;
+    if (plan.caps) {
+      html('div', { id: 'caps' }, box, 'caps: psi_mobile ' + plan.caps.psi_mobile + ', psi_immobile ' +
+        plan.caps.psi_immobile + ' (optimal means optimal within these)');
+    }
+    if (restrictions.length) {
+      html('div', {}, box, 'The status and the bound hold only among the plans these restrictions leave:');
+      const list = html('ul', { id: 'restriction-list' }, box);
+      for (const r of restrictions) {
+        const li = html('li', { 'data-restriction': r.id }, list);
+        html('b', {}, li, r.id);
+        li.appendChild(document.createTextNode(r.text ? ': ' + r.text : ''));
+      }
+    }
+  }
   const nViol = verification.violations.length;
   // A run without a plan (infeasible, limit) writes no assignment: nothing to verify, the page shows the mission.
   const noAssignment = plan.times.length === 0 && legs.length === 0 && requirements.every((r) => !r.inPlan);

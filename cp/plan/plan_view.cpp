@@ -172,9 +172,15 @@ json planJson(const Plan& plan, const std::string& planFile) {
     cost = {{"cost", c.cost}, {"sat", c.sat}, {"saf", c.saf}, {"energy_kwh", c.energyKwh}, {"e_max_kwh", c.eMaxKwh},
             {"bound", c.bound ? json(*c.bound) : json(nullptr)}, {"gap", c.gap ? json(*c.gap) : json(nullptr)}};
   const auto& o = plan.options;
+  json restrictions = json::array();
+  for (const auto& x : plan.restrictions) restrictions.push_back({{"id", x.id}, {"text", x.text}});
+  json caps = nullptr;
+  if (plan.caps) caps = {{"psi_mobile", plan.caps->psiMobile}, {"psi_immobile", plan.caps->psiImmobile}};
   return {{"file", planFile},
           {"generator", plan.generator},
           {"status", std::string(toString(plan.status))},
+          {"restrictions", std::move(restrictions)},
+          {"caps", std::move(caps)},
           {"cost", std::move(cost)},
           {"weights", {{"alpha", o.alpha}, {"beta", o.beta}, {"epsilon", o.epsilon}}},
           {"times", std::move(times)},

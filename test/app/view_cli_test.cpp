@@ -278,6 +278,9 @@ TEST_CASE("view: a cartesian mission renders, and the page names no http or http
   const Browsed b = browse(exe, page);
   checkPageAgainstPlan(b, mission, plan);
   CHECK(b.dom.find("cartesian x/y") != std::string::npos);
+  // The hand-written plan states no restriction and no caps: no such list.
+  CHECK(attributeValues(b.dom, "data-restriction").empty());
+  CHECK(std::regex_search(b.dom, std::regex("<div id=\"restrictions\" hidden")));
 
   // Highlighting across the views and the time slider, driven by the page's link fragment (the
   // same code a click runs): SherpaTT#1 at 3000 s, on its way depot -> siteB carrying Payload#2.
@@ -353,5 +356,33 @@ TEST_CASE("view: a bad output path fails at once with exit 2 and writes nothing"
   CHECK(readText(err).find("error: cannot write") != std::string::npos);
   CHECK(shell(redplanCmd("solve " + mission + " --time-limit 30 --view " + missing.string() + " 2>/dev/null")).code == 2);
   CHECK(!fs::exists(missing));
+}
+}  // TEST_SUITE
+
+TEST_SUITE("app") {
+TEST_CASE("view: a restricted status lists its restrictions and caps from the plan file") {
+  REQUIRE_CHROMIUM(exe);
+  const std::string mission = tiny("relay-three-sites.xml");
+  // The hand-written plan, stated as a restricted run would state it (the plan file's keys
+  // `restrictions` and `caps`, docs/plan-format.md); the assignment is unchanged and valid.
+  auto plan = readJson(tiny("relay-three-sites.plan.json"));
+  plan["status"] = "optimal-under-restriction";
+  plan["restrictions"] = nlohmann::json::array(
+      {{{"id", "one-leg-per-gap"}, {"text", "at most one leg per agent between consecutive timepoints"}},
+       {{"id", "timepoint-order"}, {"text", "one timepoint order of the 2 the network allows"}}});
+  plan["caps"] = {{"psi_mobile", 1}, {"psi_immobile", 0}};
+  const fs::path planFile = scratch("restricted.json"), page = scratch("restricted.html");
+  std::ofstream(planFile) << plan.dump(2);
+  REQUIRE(shell(redplanCmd("verify " + mission + " " + planFile.string() + " -q 2>/dev/null")).code == 0);
+  REQUIRE(shell(redplanCmd("view " + mission + " " + planFile.string() + " -o " + page.string() + " 2>/dev/null")).code == 0);
+  const Browsed b = browse(exe, page);
+  checkPageAgainstPlan(b, mission, planFile);
+  const auto listed = attributeValues(b.dom, "data-restriction");
+  CHECK(eachOnce(listed));
+  CHECK(keys(listed) == std::set<std::string>{"one-leg-per-gap", "timepoint-order"});
+  for (const auto& r : plan["restrictions"]) CHECK(b.dom.find(r["text"].get<std::string>()) != std::string::npos);
+  CHECK(b.dom.find("optimal-under-restriction (2 restrictions)") != std::string::npos);
+  CHECK(b.dom.find("caps: psi_mobile 1, psi_immobile 0") != std::string::npos);
+  CHECK(std::regex_search(b.dom, std::regex("<div id=\"restrictions\">")));  // shown (not hidden)
 }
 }  // TEST_SUITE
