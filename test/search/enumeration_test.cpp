@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Issue 5: on generated tiny missions (fixed seeds) the optimum search::solve proves equals the
 // optimum of an exhaustive enumeration that shares no code with the Gecode model
-// (exhaustive_enumerator.hpp), under the restriction the solver documents (docs/design/model.md).
+// (exhaustive_enumerator.hpp), under the restriction the solver documents (docs/design/model.md):
+// equal while the solver works under one leg per gap, no worse once it covers more.
 // Issue 6: the same optimum with every transport flow check (model.flow-check off, leaves, lp).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -30,6 +32,19 @@ std::string violations(const cp::VerificationReport& r) {
   std::string all;
   for (const auto& v : r.violations) all += std::string(cp::toString(v.kind)) + ": " + v.message + "\n";
   return all;
+}
+
+/// Did the run search only one leg per agent and gap (the enumerator's own restriction)?
+bool oneLegPerGap(const search::SolveResult& r) {
+  return std::any_of(r.restrictions.begin(), r.restrictions.end(), [](const cp::SearchRestriction& x) { return x.id == "one-leg-per-gap"; });
+}
+
+/// A run within the one-leg restriction finds the layered optimum; one that covers more plans
+/// (issue 10: several legs per gap) finds it or better (exact_enumeration_test.cpp compares those
+/// with the unrestricted enumeration).
+void matchesLayered(const search::SolveResult& r, double cost, double layered) {
+  if (oneLegPerGap(r)) CHECK(std::abs(cost - layered) <= 1e-4);
+  else CHECK(cost <= layered + 1e-4);
 }
 
 }  // namespace
@@ -75,12 +90,17 @@ TEST_CASE("enumeration: the proved optimum equals the exhaustive optimum on gene
                (solved.best ? std::to_string(solved.best->cost.cost) : std::string(search::toString(solved.status))) + "\n";
     if (!reference.optimum) {
       ++infeasible;
-      // The enumerator covers one leg per slot only: the solver must not claim more than that.
-      CHECK((solved.status == search::exhaustedStatus(false, solved.restrictions)));
-      CHECK_FALSE(solved.best);
-      for (const auto& [name, other] : others) {
-        INFO("flow-check ", std::string(name));
-        CHECK((other.status == search::exhaustedStatus(false, other.restrictions)));
+      // The enumerator covers one leg per slot only: a search within that restriction finds no
+      // plan either; one that covers more may find a multi-leg plan (checked by the verifier).
+      std::vector<const search::SolveResult*> runs = {&solved};
+      for (const auto& [name, other] : others) runs.push_back(&other);
+      for (const auto* run : runs) {
+        if (oneLegPerGap(*run)) {
+          CHECK((run->status == search::exhaustedStatus(false, run->restrictions)));
+          CHECK_FALSE(run->best);
+        } else if (run->best) {
+          CHECK(cp::verifyPlan(mission, *run->best, run->best->options).valid());
+        }
       }
       continue;
     }
@@ -90,12 +110,12 @@ TEST_CASE("enumeration: the proved optimum equals the exhaustive optimum on gene
     CHECK(cp::verifyPlan(mission, *reference.best, reference.best->options).valid());
     REQUIRE((solved.status == search::exhaustedStatus(true, solved.restrictions)));
     REQUIRE(solved.best);
-    CHECK((solved.best->options.legPolicy == cp::LegPolicy::OnePerTimepointSlot));
+    if (oneLegPerGap(solved)) CHECK((solved.best->options.legPolicy == cp::LegPolicy::OnePerTimepointSlot));
     const auto report = cp::verifyPlan(mission, *solved.best, solved.best->options);
     INFO(violations(report));
     CHECK(report.valid());
-    CHECK(std::abs(report.score.cost - *reference.optimum) <= 1e-4);
-    CHECK(std::abs(solved.best->cost.cost - *reference.optimum) <= 1e-4);
+    CHECK(std::abs(solved.best->cost.cost - report.score.cost) <= 1e-4);
+    matchesLayered(solved, report.score.cost, *reference.optimum);
     for (const auto& [name, other] : others) {
       INFO("flow-check ", std::string(name));
       REQUIRE((other.status == search::exhaustedStatus(true, other.restrictions)));
@@ -103,7 +123,7 @@ TEST_CASE("enumeration: the proved optimum equals the exhaustive optimum on gene
       const auto otherReport = cp::verifyPlan(mission, *other.best, other.best->options);
       INFO(violations(otherReport));
       CHECK(otherReport.valid());
-      CHECK(std::abs(otherReport.score.cost - *reference.optimum) <= 1e-4);
+      matchesLayered(other, otherReport.score.cost, *reference.optimum);
     }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

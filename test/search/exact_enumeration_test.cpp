@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Issue 10 item 4: on generated tiny missions with unordered timepoints (partial orders, equal
+// times allowed) and missions that need two trips in one gap (a ferry), search::solve is compared
+// with an enumeration of the plans semantics §3 allows (exact_enumerator.hpp: every timepoint
+// order, any number of legs per gap, shares no code with the Gecode model, judged by the verifier).
+// The rule follows the status: `optimal` must equal the exhaustive optimum (1e-6); a restricted
+// answer may not beat it; `infeasible` needs the enumeration to find no plan. Once the model drops
+// a restriction for a mission, its answer is `optimal` and equality is demanded automatically.
+// The ferry family is also solved by the layered one-leg-per-gap enumeration
+// (exhaustive_enumerator.hpp): on some missions the exhaustive optimum must be strictly better
+// (or the restricted space empty), so a solver confined to one leg per gap fails this test.
+#include <doctest/doctest.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cp/mission/mission_reader.hpp"
+#include "cp/plan/verifier.hpp"
+#include "cp/plan/plan_json.hpp"
+#include "exact_enumerator.hpp"
+#include "exhaustive_enumerator.hpp"
+#include "search/solve.hpp"
+#include "test_paths.hpp"
+#include "tiny_mission_generator.hpp"
+
+using namespace redplan;
+
+namespace {
+
+constexpr std::uint32_t kPartialOrderMissions = 24;
+constexpr std::uint32_t kFerryMissions = 12;
+constexpr double kTolerance = 1e-6;
+
+/// Outcome counts of a family.
+struct Tally {
+  int exact = 0;        ///< `optimal` equal to the exhaustive optimum, or `infeasible` with none
+  int restricted = 0;   ///< optimal-under-restriction (cost >= exhaustive optimum)
+  int restrictedInfeasible = 0;  ///< infeasible-under-restriction (no claim)
+  int limit = 0;        ///< a limit stopped the run (its plan still checked)
+  int beatsOneLeg = 0;  ///< ferry: exhaustive optimum strictly below the one-leg-per-gap optimum
+  std::string lines;    ///< per mission
+};
+
+std::string restrictionIds(const search::SolveResult& r) {
+  std::string ids;
+  for (const auto& x : r.restrictions) ids += (ids.empty() ? "" : ",") + x.id;
+  return ids;
+}
+
+std::string json(const std::optional<cp::Plan>& p) { return p ? cp::planToJson(*p) : std::string("none"); }
+
+std::string cost(const std::optional<double>& c) { return c ? fmt::format("{:.6f}", *c) : std::string("none"); }
+
+/// Solve the mission `xml` and compare it with the exhaustive enumeration; returns the exhaustive result.
+test::ExactEnumeration compare(const std::string& xml, const std::string& label, Tally& tally) {
+  cp::LoadOptions load;
+  load.catalog = orgmodel::Catalog::fromEnvironment();
+  auto loaded = cp::loadMissionText(xml, label + ".xml", load);
+  INFO(loaded.diagnostics.format());
+  REQUIRE(loaded.mission);
+  const cp::Mission& mission = *loaded.mission;
+  search::PlannerOptions options;
+  options.search.strategy = search::Strategy::Bab;
+  options.search.timeLimitSeconds = 20;
+  const auto solved = search::solve(loaded.mission, options);
+  INFO(solved.diagnostics.format());
+  REQUIRE((solved.status != search::SolveStatus::ModelError));
+
+  const cp::SemanticOptions semantics = solved.best ? solved.best->options : cp::SemanticOptions{};
+  const cp::RedundancyCaps caps{options.model.psiMobile, options.model.psiImmobile};
+  test::ExactEnumerator enumerator(mission, semantics, caps);
+  const auto started = std::chrono::steady_clock::now();
+  const auto reference = enumerator.run();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  INFO("exhaustive: ", cost(reference.optimum), " (", reference.structures, " structures, ", reference.verified,
+       " verified, depth ", reference.depth, ")");
+  // The enumeration closed every branch (its leg bound held) and its own plan verifies.
+  REQUIRE(reference.complete);
+  if (reference.best) CHECK(cp::verifyPlan(mission, *reference.best, reference.best->options).valid());
+
+  // On a failure, both plans (stringified only then).
+  INFO("solver plan: ", json(solved.best));
+  INFO("exhaustive plan: ", json(reference.best));
+  std::optional<double> solverCost;
+  if (solved.best) {
+    const auto report = cp::verifyPlan(mission, *solved.best, solved.best->options);
+    std::string violations;
+    for (const auto& v : report.violations) violations += std::string(cp::toString(v.kind)) + ": " + v.message + "\n";
+    INFO(violations);
+    CHECK(report.valid());
+    solverCost = report.score.cost;
+    CHECK(std::abs(solved.best->cost.cost - report.score.cost) <= kTolerance);
+  }
+  switch (solved.status) {
+    case search::SolveStatus::Optimal:
+      // A real bug if the exhaustive optimum is lower: the solver claimed optimality.
+      REQUIRE(reference.optimum);
+      CHECK(*solverCost <= *reference.optimum + kTolerance);
+      CHECK(*solverCost >= *reference.optimum - kTolerance);
+      ++tally.exact;
+      break;
+    case search::SolveStatus::Infeasible:
+      CHECK_FALSE(reference.optimum);
+      ++tally.exact;
+      break;
+    case search::SolveStatus::OptimalUnderRestriction:
+      REQUIRE(reference.optimum);
+      CHECK(*solverCost >= *reference.optimum - kTolerance);
+      CHECK_FALSE(solved.restrictions.empty());
+      ++tally.restricted;
+      break;
+    case search::SolveStatus::InfeasibleUnderRestriction:
+      CHECK_FALSE(solved.restrictions.empty());
+      ++tally.restrictedInfeasible;
+      break;
+    default:  // a limit on a loaded machine: no claim, but the plan must still be no better than the optimum
+      if (solverCost) {
+        REQUIRE(reference.optimum);
+        CHECK(*solverCost >= *reference.optimum - kTolerance);
+      }
+      ++tally.limit;
+      break;
+  }
+  tally.lines += fmt::format("{}: {} agents, {} requirements; exhaustive {} ({} structures, {:.2f} s); solver {} {} [{}]\n",
+                             label, mission.agents().size(), mission.requirements().size(), cost(reference.optimum),
+                             reference.structures, seconds, search::toString(solved.status), cost(solverCost), restrictionIds(solved));
+  return reference;
+}
+
+}  // namespace
+
+TEST_SUITE("search") {
+TEST_CASE("exact enumeration: partially ordered tiny missions match the exhaustive optimum over every order") {
+  Tally tally;
+  int feasible = 0;
+  for (std::uint32_t seed = 1; seed <= kPartialOrderMissions; ++seed) {
+    const auto tiny = test::generatePartialOrderMission(seed);
+    CAPTURE(seed);
+    INFO(tiny.xml);
+    feasible += compare(tiny.xml, fmt::format("partial-order-{}", seed), tally).optimum ? 1 : 0;
+  }
+  MESSAGE(kPartialOrderMissions, " partial-order missions: ", tally.exact, " matched exactly (optimal/infeasible), ",
+          tally.restricted, " optimal-under-restriction, ", tally.restrictedInfeasible, " infeasible-under-restriction, ",
+          tally.limit, " stopped by a limit; ", feasible, " feasible\n", tally.lines);
+  CHECK(feasible >= 20);
+}
+
+TEST_CASE("exact enumeration: ferry missions need several legs in one gap and match the exhaustive optimum") {
+  Tally tally;
+  cp::LoadOptions load;
+  load.catalog = orgmodel::Catalog::fromEnvironment();
+  for (std::uint32_t seed = 1; seed <= kFerryMissions; ++seed) {
+    const auto tiny = test::generateFerryMission(seed);
+    CAPTURE(seed);
+    INFO(tiny.xml);
+    const auto exact = compare(tiny.xml, fmt::format("ferry-{}", seed), tally);
+    REQUIRE(exact.optimum);  // every ferry mission has a plan (two trips)
+    // The one-leg-per-gap optimum over the chain's layers (the model's old restriction).
+    auto loaded = cp::loadMissionText(tiny.xml, fmt::format("ferry-{}.xml", seed), load);
+    REQUIRE(loaded.mission);
+    test::ExhaustiveEnumerator layered(*loaded.mission, tiny.timeline, exact.best->options);
+    const auto oneLeg = layered.run();
+    INFO("one leg per gap: ", cost(oneLeg.optimum));
+    // A one-leg plan is a plan: the exhaustive optimum is never worse.
+    if (oneLeg.optimum) CHECK(*exact.optimum <= *oneLeg.optimum + kTolerance);
+    if (!oneLeg.optimum || *exact.optimum < *oneLeg.optimum - kTolerance) ++tally.beatsOneLeg;
+  }
+  MESSAGE(kFerryMissions, " ferry missions: ", tally.exact, " matched exactly (optimal/infeasible), ", tally.restricted,
+          " optimal-under-restriction, ", tally.restrictedInfeasible, " infeasible-under-restriction, ", tally.limit,
+          " stopped by a limit; the exhaustive optimum beats one leg per gap on ", tally.beatsOneLeg, "\n", tally.lines);
+  // The family really needs several legs in one gap (so this test can fail a one-leg solver).
+  CHECK(tally.beatsOneLeg >= static_cast<int>(kFerryMissions) / 2);
+}
+
+TEST_CASE("exact enumeration: the issue's bundled missions (ferry, renumbered partial-order visits)") {
+  Tally tally;
+  std::vector<double> optima;
+  for (const std::string name : {"ferry-three-basecamps", "partial-order-visits-a", "partial-order-visits-b"}) {
+    CAPTURE(name);
+    std::ifstream in(test::kMissionsDir / "tiny" / (name + ".xml"));
+    REQUIRE(in);
+    const std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto exact = compare(xml, name, tally);
+    REQUIRE(exact.optimum);
+    optima.push_back(*exact.optimum);
+    // The ferry's optimum makes three legs between t1 and t2 (out with two, back, out with one).
+    if (name == "ferry-three-basecamps") CHECK(exact.best->legs.size() == 3);
+  }
+  // Renumbering the two visits changes nothing; C (1 km) first is the optimum the issue names.
+  CHECK(std::abs(optima[1] - optima[2]) <= kTolerance);
+  CHECK(optima[1] == doctest::Approx(-109.7974).epsilon(1e-6));
+  MESSAGE("bundled missions: ", tally.exact, " matched exactly, ", tally.restricted, " optimal-under-restriction, ",
+          tally.restrictedInfeasible, " infeasible-under-restriction\n", tally.lines);
+}
+}
