@@ -9,8 +9,10 @@
 #include <cstdlib>
 #include <limits>
 #include <map>
+#include <set>
 
 #include "cp/plan/plan_index.hpp"
+#include "orgmodel/reconfiguration.hpp"
 
 namespace redplan::sim {
 namespace {
@@ -138,41 +140,138 @@ RemainingMission remainingMission(const cp::Mission& mission, const cp::Plan& pl
     if (!copy.references.empty()) s.modelConstraints.push_back(std::move(copy));
   }
 
-  // Agents: one start requirement per location, in location order.
+  // Agents: at each location, one start requirement for the agents that are there on their own
+  // and one marked <start-coalition/> per group that arrived (or is arriving) on one leg: such a
+  // group is still docked, and leaving together costs it no reconfiguration in the plan either.
   struct Placed {
     AgentId agent;
     Position pos;
   };
-  std::map<std::string, std::vector<Placed>> byLocation;
+  // The leg an agent arrived on at stay `k` of its route (-1: its start stay, or no such leg).
+  auto arrivalLegOf = [&](const std::string& agent, const cp::AgentRoute* route, std::size_t k) {
+    if (route == nullptr || k == 0 || k == std::string::npos || k >= route->stays.size()) return -1;
+    const auto& a = route->stays[k - 1];
+    const auto& b = route->stays[k];
+    for (std::size_t i = 0; i < plan.legs.size(); ++i) {
+      const auto& l = plan.legs[i];
+      if (l.from != a.location || l.to != b.location || !a.departure || std::abs(l.departure - *a.departure) > 1e-6 ||
+          std::abs(l.arrival - b.arrival) > 1e-6)
+        continue;
+      for (const auto* names : {&l.carriers, &l.carried})
+        if (std::find(names->begin(), names->end(), agent) != names->end()) return static_cast<int>(i);
+    }
+    return -1;
+  };
+  // Group key per location: an arrival leg (>= 0), a docked start requirement of the plan's
+  // mission (< -1), or -1 for agents on their own.
+  std::map<std::string, std::map<int, std::vector<Placed>>> byLocation;
   for (const auto& a : mission.agents()) {
     if (!a.available() || state.damaged.count(a.name)) continue;
-    auto p = positionAt(mission, index.route(a.id), a.id, t);
-    byLocation[p.location].push_back(Placed{a.id, p});
+    const auto* route = index.route(a.id);
+    auto p = positionAt(mission, route, a.id, t);
+    int key = arrivalLegOf(a.name, route, p.stay);
+    if (key < 0 && a.startRequirement.valid() && mission.requirement(a.startRequirement).startCoalition &&
+        (p.stay == 0 || p.stay == std::string::npos))
+      key = -2 - a.startRequirement.value;
+    byLocation[p.location][key].push_back(Placed{a.id, p});
   }
-  std::map<std::string, double> holdOf;  // start requirement length per end timepoint
+  // A group that leaves together while its reconfiguration is under way at t (it departs less
+  // than its rho after t) is treated as docked already, held until its departure: the rest of the
+  // docking time stays charged, and no more than that. Groups whose rho fits after t stay apart.
+  const orgmodel::ReconfigurationParams rho = plan.options.rho == cp::RhoVariant::Paper
+                                                  ? orgmodel::ReconfigurationParams::paper()
+                                                  : orgmodel::ReconfigurationParams::upstream();
+  std::map<int, double> dockingHold;  // group key -> hold of its start requirement
+  for (auto& [loc, groups] : byLocation) {
+    std::map<int, std::vector<AgentId>> leaving;  // departure leg -> agents at `loc` on it
+    std::map<AgentId, int> keyOf;
+    for (const auto& [key, placed] : groups)
+      for (const auto& p : placed) {
+        keyOf[p.agent] = key;
+        const auto* route = index.route(p.agent);
+        if (p.pos.arrivalLeft > 0.0 || !std::isfinite(p.pos.departure) || route == nullptr) continue;
+        const int leg = arrivalLegOf(mission.agent(p.agent).name, route, p.pos.stay + 1);
+        if (leg >= 0) leaving[leg].push_back(p.agent);
+      }
+    int nextKey = 1 << 30;
+    for (const auto& [leg, members] : leaving) {
+      if (members.size() < 2) continue;
+      orgmodel::Coalition group;
+      std::map<int, orgmodel::Coalition> parts;
+      int single = std::numeric_limits<int>::min();  // below every key: singletons
+      for (const AgentId a : members) {
+        const auto& name = mission.agent(a).name;
+        group.insert(name);
+        parts[keyOf[a] == -1 ? single++ : keyOf[a]].insert(name);
+      }
+      if (parts.size() < 2) continue;
+      orgmodel::CoalitionStructure cs;
+      for (const auto& [k, c] : parts) cs.push_back(c);
+      const double left = plan.legs[static_cast<std::size_t>(leg)].departure - t;
+      if (left >= orgmodel::formationTime(group, cs, rho).value - kEps) continue;
+      const int docking = nextKey++;
+      dockingHold[docking] = std::max(1.0, left);
+      const std::set<AgentId> moving(members.begin(), members.end());
+      auto& target = groups[docking];
+      for (auto& [key, placed] : groups) {
+        if (key == docking) continue;
+        for (auto it = placed.begin(); it != placed.end();) {
+          if (moving.count(it->agent)) {
+            keyOf[it->agent] = docking;
+            target.push_back(*it);
+            it = placed.erase(it);
+          } else {
+            ++it;
+          }
+        }
+      }
+    }
+  }
+  // A group of one is on its own.
+  for (auto& [loc, groups] : byLocation) {
+    for (auto it = groups.begin(); it != groups.end();) {
+      if (it->first != -1 && it->second.size() == 1) {
+        groups[-1].push_back(it->second.front());
+        it = groups.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+  std::map<std::string, double> holdOf;             // start requirement length per end timepoint
+  std::map<int, std::vector<AgentId>> startMembers;  // start requirement file id -> plan agents
   std::vector<cp::MissionSpec::RequirementItem> starts;
   for (const auto& loc : spec.locations) {
     auto it = byLocation.find(loc.name);
     if (it == byLocation.end()) continue;
-    double arrive = 0.0, leave = kInf;
-    std::map<std::string, std::int64_t> counts;
-    for (const auto& p : it->second) {
-      arrive = std::max(arrive, p.pos.arrivalLeft);
-      if (p.pos.arrivalLeft <= 0.0) leave = std::min(leave, p.pos.departure - t);
-      counts[mission.poolEntry(mission.agent(p.agent).type).type] += 1;
+    int docked = 0;
+    for (const auto& [key, placed] : it->second) {
+      if (placed.empty()) continue;
+      double arrive = 0.0, leave = kInf;
+      std::map<std::string, std::int64_t> counts;
+      for (const auto& p : placed) {
+        arrive = std::max(arrive, p.pos.arrivalLeft);
+        if (p.pos.arrivalLeft <= 0.0) leave = std::min(leave, p.pos.departure - t);
+        counts[mission.poolEntry(mission.agent(p.agent).type).type] += 1;
+        startMembers[nextId].push_back(p.agent);
+      }
+      // held until the last arrival, but never past an agent that is there and leaves earlier;
+      // a group docking at t until its departure
+      const auto docking = dockingHold.find(key);
+      const double hold = docking != dockingHold.end() ? docking->second : std::max(1.0, std::min(arrive, leave));
+      const std::string endName =
+          unique(kStartEndTimepoint + loc.name + (key == -1 ? std::string() : fmt::format("-docked-{}", ++docked)));
+      holdOf[endName] = hold;
+      cp::MissionSpec::RequirementItem item;
+      item.id = nextId++;
+      item.location = loc.name;
+      item.from = out.nowName;
+      item.to = endName;
+      item.startCoalition = key != -1;
+      for (const auto& [type, n] : counts) item.resources.push_back({type, n, std::nullopt, {}});
+      starts.push_back(std::move(item));
+      if (hold > 1.0) s.durations.push_back({out.nowName, endName, hold, std::nullopt, {}});
     }
-    // held until the last arrival, but never past an agent that is there and leaves earlier
-    const double hold = std::max(1.0, std::min(arrive, leave));
-    const std::string endName = unique(kStartEndTimepoint + loc.name);
-    holdOf[endName] = hold;
-    cp::MissionSpec::RequirementItem item;
-    item.id = nextId++;
-    item.location = loc.name;
-    item.from = out.nowName;
-    item.to = endName;
-    for (const auto& [type, n] : counts) item.resources.push_back({type, n, std::nullopt, {}});
-    starts.push_back(std::move(item));
-    if (hold > 1.0) s.durations.push_back({out.nowName, endName, hold, std::nullopt, {}});
   }
 
   // Start requirements first: the solver takes the first timepoint of the file as the layer of
@@ -186,14 +285,14 @@ RemainingMission remainingMission(const cp::Mission& mission, const cp::Plan& pl
   if (!out.mission) return out;
   const auto& rem = *out.mission;
 
-  // Names: agents of one type at one location are matched in index order.
-  std::map<std::pair<std::string, std::string>, std::vector<AgentId>> oldAt;  // (type, location)
-  for (const auto& [loc, placed] : byLocation)
-    for (const auto& p : placed) oldAt[{mission.poolEntry(mission.agent(p.agent).type).type, loc}].push_back(p.agent);
+  // Names: agents of one type named by one start requirement are matched in index order.
+  std::map<std::pair<std::string, int>, std::vector<AgentId>> oldAt;  // (type, start requirement file id)
+  for (const auto& [id, members] : startMembers)
+    for (const AgentId a : members) oldAt[{mission.poolEntry(mission.agent(a).type).type, id}].push_back(a);
   std::map<std::string, std::string> newName;  // plan name -> remainder name
   for (const auto& a : rem.agents()) {
     if (!a.available()) continue;
-    auto& queue = oldAt[{rem.poolEntry(a.type).type, rem.location(a.start).name}];
+    auto& queue = oldAt[{rem.poolEntry(a.type).type, rem.requirement(a.startRequirement).fileIds.front()}];
     if (queue.empty()) continue;
     const auto& old = mission.agent(queue.front()).name;
     queue.erase(queue.begin());
@@ -231,7 +330,7 @@ RemainingMission remainingMission(const cp::Mission& mission, const cp::Plan& pl
     ra.reliabilityReported = false;
     if (r.start) {
       for (const auto& a : rem.agents())
-        if (a.available() && a.start == r.location) ra.agents.push_back(a.name);
+        if (a.available() && a.startRequirement == r.id) ra.agents.push_back(a.name);
     } else {
       const auto old = mission.requirementOfFileId(r.fileIds.front());
       if (const auto* oa = old.valid() ? index.assignment(old) : nullptr) ra.agents = rename(oa->agents);

@@ -10,13 +10,13 @@
 //    earliest timepoint only names start locations); pending requirements are kept as written;
 //  - every agent that is still usable starts where it is at t: at its current location, or at the
 //    destination of the leg it is on, held there (duration of the start requirement) until the
-//    leg would have arrived; damaged agents (one of their components failed) get no start
+//    leg would have arrived; a group still docked (arrived on one leg, on one, or docking at t for
+//    a departure less than its rho away) gets its own start requirement with <start-coalition/>;
+//    damaged agents (one of their components failed) get no start
 //    requirement, so the mission keeps them in its pool but not available (the format has no
 //    per-agent component state).
 // The remainder is a MissionSpec validated into a Mission; with nothing damaged, the rest of the
-// original plan translated to it (`rest`) is one of its plans (one caveat: a group that travels on
-// together from where it is at t is charged the reconfiguration time rho again, because the format
-// cannot say that agents start docked).
+// original plan translated to it (`rest`) is one of its plans, with no exception.
 #pragma once
 
 #include <map>

@@ -42,6 +42,7 @@ struct Agent {
   std::string name;          ///< "SherpaTT#0"
   bool mobile = false;       ///< copy of the type's flag
   LocationId start;          ///< start location; invalid if no start requirement names it
+  RequirementId startRequirement;  ///< the start requirement that names it (invalid if none)
   /// Whether the agent takes part at all (semantics §2: unnamed agents are not available).
   [[nodiscard]] bool available() const { return start.valid(); }
 };
@@ -86,6 +87,9 @@ struct Requirement {
   std::vector<std::uint32_t> maxCount;       ///< per AgentTypeId: at most this many (<= pool count)
   std::vector<int> fileIds;                  ///< ids of the file's requirements merged into this one
   bool start = false;                        ///< from is an earliest timepoint: names start locations
+  /// A start requirement whose agents start docked as one coalition (<start-coalition/>): the
+  /// verifier charges no reconfiguration when they leave together (docs/mission-format.md).
+  bool startCoalition = false;
   SourcePos pos;                             ///< first merged requirement's declaration
 };
 

@@ -163,11 +163,25 @@ void MissionBuilder::buildLocations() {
 // type are handed out in requirement order: Type#0.. to the first start requirement, and so on.
 void MissionBuilder::placeAgents() {
   const auto minimal = minimalTimepoints(m_->timepoints_.size(), m_->relations_);
-  for (auto& req : m_->requirements_) req.start = minimal[req.from.index()] != 0;
+  for (auto& req : m_->requirements_) {
+    req.start = minimal[req.from.index()] != 0;
+    if (req.startCoalition && !req.start)
+      diags_.error(req.pos, fmt::format("requirement {} has <start-coalition/> but is not a start requirement (its start "
+                                        "is ordered after the mission start): only agents that start can start docked",
+                                        req.fileIds.front()));
+    else if (req.startCoalition)
+      // The verifier and the simulator read the mark; the solver's model does not yet (it
+      // charges the group rho as if its agents had arrived apart): say what its claims mean.
+      diags_.warning(req.pos, fmt::format("requirement {} starts its agents docked (<start-coalition/>): plans that "
+                                          "use this verify, but redplan solve charges the group rho as if it had "
+                                          "arrived apart, so its optimal and infeasible hold only among such plans",
+                                          req.fileIds.front()));
+  }
 
   for (const auto& e : m_->pool_) {
     std::uint32_t next = 0;
     std::vector<LocationId> startOf(e.count);
+    std::vector<RequirementId> startReqOf(e.count);
     // Start requirements that name more agents of this type come first (a depot naming the whole
     // fleet before a customer whose interval merely is not ordered after it); ties in file order.
     std::vector<const Requirement*> starts;
@@ -186,7 +200,10 @@ void MissionBuilder::placeAgents() {
                                             "requirement gets {} of the {} it names", e.name, e.count,
                                             e.count - std::min(next, e.count), want));
       }
-      for (std::uint32_t k = 0; k < want && next < e.count; ++k) startOf[next++] = req.location;
+      for (std::uint32_t k = 0; k < want && next < e.count; ++k) {
+        startReqOf[next] = req.id;
+        startOf[next++] = req.location;
+      }
     }
     for (std::uint32_t i = 0; i < e.count; ++i) {
       Agent a;
@@ -196,6 +213,7 @@ void MissionBuilder::placeAgents() {
       a.name = fmt::format("{}#{}", e.name, i);
       a.mobile = e.mobile;
       a.start = startOf[i];
+      a.startRequirement = startReqOf[i];
       m_->agents_.push_back(a);
     }
     if (next < e.count)

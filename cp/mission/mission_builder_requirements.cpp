@@ -136,6 +136,7 @@ void MissionBuilder::buildRequirements() {
     }
     Requirement& req = m_->requirements_[found->second];
     addResources(r, req, fresh);
+    req.startCoalition = req.startCoalition || r.startCoalition;
     req.fileIds.push_back(r.id);
     fileIdToReq_[r.id] = req.id;
   }

@@ -289,6 +289,9 @@ class Reader {
             if (local(res.name()) == "resource") readResource(res, req);
             else ignored(res);
           }
+        } else if (pn == "start-coalition") {
+          req.startCoalition = true;
+          req.startCoalitionPos = pos(part);
         } else if (pn == "service-requirement") {
           for (auto s : elements(part)) {
             if (local(s.name()) != "service") { ignored(s); continue; }

@@ -30,7 +30,7 @@ bool sameList(const std::vector<T>& a, const std::vector<T>& b) {
 
 bool sameRequirement(const MissionSpec::RequirementItem& a, const MissionSpec::RequirementItem& b) {
   return a.id == b.id && a.active == b.active && a.location == b.location && a.from == b.from &&
-         a.to == b.to && sameList(a.resources, b.resources);
+         a.to == b.to && a.startCoalition == b.startCoalition && sameList(a.resources, b.resources);
 }
 }  // namespace
 

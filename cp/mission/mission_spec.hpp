@@ -70,7 +70,10 @@ struct MissionSpec {
     std::string location;        ///< location name
     std::string from, to;        ///< timepoint names
     std::vector<ResourceItem> resources;  ///< agent types and functionalities
-    SourcePos pos, locationPos, fromPos, toPos;
+    /// <start-coalition/>: the agents this start requirement names start docked as one coalition
+    /// (a group that arrived together and has not split), so leaving together costs no rho.
+    bool startCoalition = false;
+    SourcePos pos, locationPos, fromPos, toPos, startCoalitionPos;
   };
   struct RelationItem {
     std::string lhs, rhs;

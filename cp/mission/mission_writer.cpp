@@ -74,6 +74,7 @@ std::string writeMissionXml(const MissionSpec& spec) {
       textChild(x, "minCardinality", std::to_string(res.minCount));
       if (res.maxCount) textChild(x, "maxCardinality", std::to_string(*res.maxCount));
     }
+    if (r.startCoalition) e.append_child("start-coalition");
   }
   auto constraints = root.append_child("constraints");
   auto temporal = constraints.append_child("temporal-constraints");

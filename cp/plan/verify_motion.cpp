@@ -238,7 +238,11 @@ void checkLegs(const VerifyContext& ctx) {
     std::map<int, orgmodel::Coalition> byArrival;  // arrival leg (or -1 - agent index for a start stay)
     double latestArrival = 0.0;
     orgmodel::Coalition group;
-    int startKey = 0;  // start stays get keys -1, -2, ...: each start agent is its own coalition
+    // Start stays get keys -1, -2, ...: each start agent is its own coalition, except the agents
+    // of a start requirement marked <start-coalition/>, which start docked as one (one key each
+    // such requirement, below every per-agent key).
+    int startKey = 0;
+    const int docked = -1 - static_cast<int>(m.agents().size());
     for (const auto& n : members) {
       const auto* route = plan.routeOf(n);
       if (route == nullptr) continue;
@@ -246,7 +250,13 @@ void checkLegs(const VerifyContext& ctx) {
         const auto& s = route->stays[k];
         if (s.location != leg.from || !s.departure || !near(*s.departure, leg.departure)) continue;
         const int arrivedOn = arrivalLeg[n][k];
-        byArrival[arrivedOn >= 0 ? arrivedOn : --startKey].insert(n);
+        int key = arrivedOn;
+        if (arrivedOn < 0) {
+          const auto a = ctx.index.agent(n);
+          const auto sr = a.valid() ? m.agent(a).startRequirement : RequirementId{};
+          key = k == 0 && sr.valid() && m.requirement(sr).startCoalition ? docked - sr.value : --startKey;
+        }
+        byArrival[key].insert(n);
         latestArrival = std::max(latestArrival, s.arrival);
         group.insert(n);
         break;

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // State -> remaining mission: at moments throughout a plan (during stays, legs and requirements),
 // the remainder written as XML reads back and validates, and with nothing damaged the rest of the
-// plan verifies against it; damaged agents are withdrawn; requirements in progress resume and
+// plan verifies against it with no exception (groups travelling on together start docked,
+// <start-coalition/>); damaged agents are withdrawn; requirements in progress resume and
 // broken ones are dropped.
 #include <doctest/doctest.h>
 
@@ -48,7 +49,7 @@ void checkRoundTrip(const RemainingMission& rem, const cp::Mission& original) {
   CHECK(back.mission->sameContent(*rem.mission));
 }
 
-void checkRestOfPlan(const cp::Mission& mission, const cp::Plan& plan, bool exact) {
+void checkRestOfPlan(const cp::Mission& mission, const cp::Plan& plan) {
   int moments = 0;
   for (double t : momentsOf(plan)) {
     ExecutionState state;
@@ -63,11 +64,7 @@ void checkRestOfPlan(const cp::Mission& mission, const cp::Plan& plan, bool exac
     CHECK(rem.agentOrigin.size() == available);
     const auto report = cp::verifyPlan(*rem.mission, rem.rest, rem.rest.options);
     INFO(test::describeViolations(report));
-    if (exact) {
-      CHECK(report.valid());
-    } else {
-      CHECK(report.violations.size() == report.count(cp::ViolationKind::Reconfiguration));
-    }
+    CHECK(report.valid());  // with no exception: groups travelling on together start docked
     ++moments;
   }
   CHECK(moments >= 6);
@@ -78,13 +75,43 @@ void checkRestOfPlan(const cp::Mission& mission, const cp::Plan& plan, bool exac
 TEST_CASE("remaining mission: with nothing failed the rest of the plan is a plan of it (rovers moving alone)") {
   const auto mission = test::loadMissionFile(test::kMissionsDir / "tiny" / "two-rovers-image.xml");
   const auto plan = test::loadVerifiedPlan(*mission, test::kMissionsDir / "tiny" / "two-rovers-image.plan.json");
-  checkRestOfPlan(*mission, plan, true);
+  checkRestOfPlan(*mission, plan);
 }
 
-TEST_CASE("remaining mission: carried payloads, only the reconfiguration of groups formed before t is charged again") {
+TEST_CASE("remaining mission: carried payloads, groups travelling on together start docked and the rest verifies exactly") {
   const auto mission = test::loadMissionFile(test::kMissionsDir / "tiny" / "relay-three-sites.xml");
   const auto plan = test::loadVerifiedPlan(*mission, test::kMissionsDir / "tiny" / "relay-three-sites.plan.json");
-  checkRestOfPlan(*mission, plan, false);
+  checkRestOfPlan(*mission, plan);
+  // Both kinds of docked group, 10 s before SherpaTT#0 leaves the depot with Payload#0 and #1
+  // (its rho of 2100 s is under way: docked, held 10 s) while SherpaTT#1 is on its way to siteB
+  // with Payload#2 (arriving docked).
+  const auto& docking = plan.legs[0];
+  const auto& moving = plan.legs[1];
+  REQUIRE(docking.carried.size() == 2);
+  REQUIRE(moving.carried.size() == 1);
+  ExecutionState state;
+  state.time = docking.departure - 10.0;
+  REQUIRE(state.time > moving.departure);
+  REQUIRE(state.time < moving.arrival);
+  const auto rem = remainingMission(*mission, plan, state);
+  REQUIRE(rem.mission);
+  std::map<std::string, std::size_t> dockedAt;  // location -> agents of its docked start requirement
+  for (const auto& r : rem.mission->requirements()) {
+    if (!r.startCoalition) continue;
+    CHECK(r.start);
+    for (const auto& a : rem.mission->agents()) dockedAt[rem.mission->location(r.location).name] += a.startRequirement == r.id;
+  }
+  CHECK(dockedAt.size() == 2);
+  CHECK(dockedAt[docking.from] == 3);
+  CHECK(dockedAt[moving.to] == 2);
+  // Without the marks the rest of the plan pays the docking group's rho again from t.
+  cp::MissionSpec undocked = rem.spec;
+  for (auto& r : undocked.requirements) r.startCoalition = false;
+  auto plain = cp::Mission::create(undocked, mission->model(), mission->options());
+  REQUIRE(plain.mission);
+  const auto report = cp::verifyPlan(*plain.mission, rem.rest, rem.rest.options);
+  CHECK(report.count(cp::ViolationKind::Reconfiguration) >= 1);
+  CHECK(cp::verifyPlan(*rem.mission, rem.rest, rem.rest.options).valid());
 }
 
 TEST_CASE("remaining mission: the bundled simulation plans") {
@@ -92,7 +119,7 @@ TEST_CASE("remaining mission: the bundled simulation plans") {
     INFO(name);
     const auto mission = test::loadMissionFile(test::kMissionsDir / "sim" / (std::string(name) + ".xml"));
     const auto plan = test::loadVerifiedPlan(*mission, test::kMissionsDir / "sim" / (std::string(name) + ".plan.json"));
-    checkRestOfPlan(*mission, plan, false);
+    checkRestOfPlan(*mission, plan);
   }
 }
 
