@@ -8,6 +8,15 @@
 
 namespace redplan {
 
+MissionVars post(Gecode::Home home, std::shared_ptr<const ModelInstance> instance) {
+  return MissionVars::post(home, std::move(instance));
+}
+
+void postBranching(Gecode::Home home, const MissionVars& vars, const VarsLocator& locate,
+                   const search::SearchOptions& options, std::uint64_t seed) {
+  search::postMissionBranching(home, vars, locate, options, seed);
+}
+
 void postBranching(MissionSpace& space, const search::SearchOptions& options, std::uint64_t seed) {
   search::postMissionBranching(space, options, seed);
 }
@@ -24,7 +33,9 @@ int locationIndex(const ModelInstance& instance, const std::string& name) {
   return -1;
 }
 
-Plan extractPlan(const MissionSpace& solved) { return cp::extractPlan(solved); }
+Plan extractPlan(const MissionVars& solved) { return cp::extractPlan(solved); }
+
+Plan extractPlan(const MissionSpace& solved) { return cp::extractPlan(solved.vars); }
 
 VerificationReport verify(const cp::Mission& mission, const Plan& plan) {
   return cp::verifyPlan(mission, plan, plan.options);

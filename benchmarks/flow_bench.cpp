@@ -337,7 +337,7 @@ std::vector<Instance> paperInstances() {
   std::vector<std::vector<int>> pos(built.instance->agents.size());
   for (std::size_t a = 0; a < pos.size(); ++a)
     for (std::size_t k = 0; k < built.instance->layerOrder.size(); ++k)
-      pos[a].push_back(s->position(static_cast<int>(a), static_cast<int>(k)).val());
+      pos[a].push_back(s->vars.position(static_cast<int>(a), static_cast<int>(k)).val());
   delete s;
   auto net = cp::buildCarrierNetwork(*built.instance, pos);
   out.push_back({std::move(net.network), "paper redplan plan, carrier transfer network", note});

@@ -53,7 +53,7 @@ Row runOne(const std::shared_ptr<const cp::Mission>& mission, const search::Plan
   }
   auto* root = new cp::MissionModel(built.instance);
   search::postMissionBranching(*root, o.search, o.seed);
-  const auto shared = root->transportFlow();  // counters outlive the engine
+  const auto shared = root->vars.transportFlow();  // counters outlive the engine
   // An exhausted search claims optimal/infeasible only without restrictions (cp/model/restrictions.hpp).
   const bool restricted = !cp::searchRestrictions(*built.instance).empty();
   if (root->status() == Gecode::SS_FAILED) {

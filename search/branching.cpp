@@ -29,7 +29,7 @@ std::vector<int> requirementsInLayerOrder(const cp::ModelInstance& in) {
 }
 
 /// Positions of the agents with mobility `mobile`, agent-major (what the route brancher reads).
-Gecode::IntVarArgs positionsAgentMajor(const cp::MissionModel& m, bool mobile, int& agents) {
+Gecode::IntVarArgs positionsAgentMajor(const cp::MissionVars& m, bool mobile, int& agents) {
   const auto& in = m.instance();
   Gecode::IntVarArgs v;
   agents = 0;
@@ -53,7 +53,7 @@ std::vector<int> distanceTable(const cp::ModelInstance& in) {
 /// destination l' with the largest demand of immobile agents fixed to go from -> l' that the
 /// carriers already fixed to make that leg do not cover, among the values x still allows; -1 if
 /// no load waits at `from`. O(agents) per call.
-int loadWaiting(const cp::MissionModel& m, Gecode::IntVar x, int self, int k, int from) {
+int loadWaiting(const cp::MissionVars& m, Gecode::IntVar x, int self, int k, int from) {
   const auto& in = m.instance();
   const int agents = static_cast<int>(in.agents.size());
   std::vector<int> need(in.locations.size(), 0);
@@ -83,8 +83,7 @@ int loadWaiting(const cp::MissionModel& m, Gecode::IntVar x, int self, int k, in
 /// move, and "stay" for every carrier of that layer fails only once the last carrier is placed,
 /// so the search tried the carriers' locations one by one (generated (6,32,8,32) missions: no
 /// first plan in 40 s).
-int positionValue(const Gecode::Space& home, Gecode::IntVar x, int i, bool fetchLoads) {
-  const auto& m = static_cast<const cp::MissionModel&>(home);
+int positionValue(const cp::MissionVars& m, Gecode::IntVar x, int i, bool fetchLoads) {
   const int agents = m.instance().agentCount();
   const int a = i % agents, k = i / agents;
   if (fetchLoads && k > 0 && m.instance().isMobile(a)) {
@@ -92,7 +91,7 @@ int positionValue(const Gecode::Space& home, Gecode::IntVar x, int i, bool fetch
     if (prev.assigned())
       if (const int to = loadWaiting(m, x, a, k, prev.val()); to >= 0) return to;
   }
-  return cp::MissionModel::layerMajorStayValue(home, x, i);
+  return cp::MissionVars::layerMajorStayValue(m, x, i);
 }
 
 /// Requirement order of the assignment branching (set once per space by postMissionBranching).
@@ -106,8 +105,7 @@ struct AssignmentOrder {
 /// with (a unit moves as one), instead of the lowest payload of a type joining every
 /// requirement and needing a carrier for every move. Symmetry breaking still holds: it is a
 /// constraint, and the value order only changes which branch is tried first.
-int keepWithCarriers(const Gecode::Space& home, Gecode::BoolVar, int i, const AssignmentOrder& order) {
-  const auto& m = static_cast<const cp::MissionModel&>(home);
+int keepWithCarriers(const cp::MissionVars& m, Gecode::BoolVar, int i, const AssignmentOrder& order) {
   const auto& in = m.instance();
   const int agents = static_cast<int>(in.agents.size());
   const int pos = i / agents, a = i % agents;
@@ -140,17 +138,18 @@ int keepWithCarriers(const Gecode::Space& home, Gecode::BoolVar, int i, const As
 
 }  // namespace
 
-void postMissionBranching(cp::MissionModel& model, const SearchOptions& opts, std::uint64_t seed) {
+void postMissionBranching(Gecode::Home home, const cp::MissionVars& model, const cp::VarsLocator& locate,
+                          const SearchOptions& opts, std::uint64_t seed) {
   using namespace Gecode;
   if (opts.branching == Branching::ModelDefault) {
-    model.branchDefault();
-    branch(model, model.cost(), INT_VAL_MIN());
+    model.branchDefault(home, locate);
+    branch(home, model.cost(), INT_VAL_MIN());
     return;
   }
   const auto& in = model.instance();
   const int types = static_cast<int>(in.types.size());
   const int agents = static_cast<int>(in.agents.size());
-  branch(model, model.satisfied(), BOOL_VAR_NONE(), BOOL_VAL_MAX());
+  branch(home, model.satisfied(), BOOL_VAR_NONE(), BOOL_VAL_MAX());
   const auto order = requirementsInLayerOrder(in);
   Rnd rnd(deriveSeed(seed, 0x434f4d50));  // "COMP"
   // All compositions first (in layer order), then all assignments: choosing what is needed
@@ -162,15 +161,17 @@ void postMissionBranching(cp::MissionModel& model, const SearchOptions& opts, st
     for (int a = 0; a < agents; ++a) rows << model.assigned(r, a);
   }
   if (opts.randomTieBreak)
-    branch(model, comp, INT_VAR_NONE(), INT_VAL_RND(rnd));
+    branch(home, comp, INT_VAR_NONE(), INT_VAL_RND(rnd));
   else
-    branch(model, comp, INT_VAR_NONE(), INT_VAL_MIN());
+    branch(home, comp, INT_VAR_NONE(), INT_VAL_MIN());
   if (opts.payloadAffinity && opts.branching == Branching::Staged) {
     auto assignmentOrder = std::make_shared<const AssignmentOrder>(AssignmentOrder{order});
-    branch(model, rows, BOOL_VAR_NONE(),
-           BOOL_VAL([assignmentOrder](const Space& home, BoolVar x, int i) { return keepWithCarriers(home, x, i, *assignmentOrder); }));
+    branch(home, rows, BOOL_VAR_NONE(),
+           BOOL_VAL([assignmentOrder, locate](const Space& s, BoolVar x, int i) {
+             return keepWithCarriers(locate(s), x, i, *assignmentOrder);
+           }));
   } else {
-    branch(model, rows, BOOL_VAR_NONE(), BOOL_VAL_MAX());
+    branch(home, rows, BOOL_VAR_NONE(), BOOL_VAL_MAX());
   }
   const int layers = in.layerCount();
   if (opts.branching == Branching::Staged) {
@@ -180,10 +181,10 @@ void postMissionBranching(cp::MissionModel& model, const SearchOptions& opts, st
     // (docs/design/search.md, "Route order"): never worse on the corpus, and the only order that finds a
     // plan for test-mission-5 and transterra-mission-0.7 at all.
     const bool fetch = opts.payloadAffinity;
-    branch(model, model.positionsLayerMajor(), INT_VAR_NONE(),
-           INT_VAL([fetch](const Space& home, IntVar x, int i) { return positionValue(home, x, i, fetch); }));
-    branch(model, model.times(), INT_VAR_NONE(), INT_VAL_MIN());
-    branch(model, model.cost(), INT_VAL_MIN());
+    branch(home, model.positionsLayerMajor(), INT_VAR_NONE(),
+           INT_VAL([fetch, locate](const Space& s, IntVar x, int i) { return positionValue(locate(s), x, i, fetch); }));
+    branch(home, model.times(), INT_VAR_NONE(), INT_VAL_MIN());
+    branch(home, model.cost(), INT_VAL_MIN());
     return;
   }
   const std::vector<int> dist = distanceTable(in);
@@ -197,20 +198,25 @@ void postMissionBranching(cp::MissionModel& model, const SearchOptions& opts, st
       IntVarArgs mob, imm;
       BoolVarArgs bools;
       model.transportFlowVars(mob, imm, bools);
-      flowRouteBranch(model, mob, pos, bools, model.transportFlow(), dist);
+      flowRouteBranch(home, mob, pos, bools, model.transportFlow(), dist);
     } else {
-      routeBranch(model, pos, n, layers, dist, locations);
+      routeBranch(home, pos, n, layers, dist, locations);
     }
   }
-  branch(model, model.times(), INT_VAR_NONE(), INT_VAL_MIN());
-  branch(model, model.cost(), INT_VAL_MIN());
+  branch(home, model.times(), INT_VAR_NONE(), INT_VAL_MIN());
+  branch(home, model.cost(), INT_VAL_MIN());
+}
+
+void postMissionBranching(cp::MissionModel& model, const SearchOptions& opts, std::uint64_t seed) {
+  postMissionBranching(model, model.vars, cp::MissionModel::locator(), opts, seed);
 }
 
 void missionDecisions(const cp::MissionModel& model, Gecode::IntVarArgs& ints, Gecode::BoolVarArgs& bools) {
-  ints = Gecode::IntVarArgs(model.composition());
-  ints << Gecode::IntVarArgs(model.positions());
-  bools = Gecode::BoolVarArgs(model.satisfied());
-  bools << Gecode::BoolVarArgs(model.assignment());
+  const cp::MissionVars& vars = model.vars;
+  ints = Gecode::IntVarArgs(vars.composition());
+  ints << Gecode::IntVarArgs(vars.positions());
+  bools = Gecode::BoolVarArgs(vars.satisfied());
+  bools << Gecode::BoolVarArgs(vars.assignment());
 }
 
 }  // namespace redplan::search

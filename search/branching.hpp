@@ -17,8 +17,13 @@
 
 namespace redplan::search {
 
-/// Post the branchers of `opts` on `model` (call once, on the root, before any engine).
-/// With opts.randomTieBreak the value order of compositions is randomised from `seed`.
+/// Post the branchers of `opts` on the model `vars` posted into `home` (call once, on the root,
+/// before any engine); `locate` finds the handles in a clone of `home` (the value functions
+/// read other variables of the space they branch in). With opts.randomTieBreak the value order
+/// of compositions is randomised from `seed`.
+void postMissionBranching(Gecode::Home home, const cp::MissionVars& vars, const cp::VarsLocator& locate,
+                          const SearchOptions& opts, std::uint64_t seed);
+/// The same on redplan's own space.
 void postMissionBranching(cp::MissionModel& model, const SearchOptions& opts, std::uint64_t seed);
 
 /// The decision variables LNS keeps or frees: compositions and positions (ints), satisfaction

@@ -29,7 +29,7 @@ void fillStatistics(cp::Plan& plan, const EngineStats& st) {
 /// The flow check's shared counters (every clone of `root` writes to the same ones).
 FlowStats flowStats(const cp::MissionModel& root) {
   FlowStats out;
-  const auto& shared = root.transportFlow();
+  const auto& shared = root.vars.transportFlow();
   if (const auto& st = shared.stats) {
     out.checks = st->checks.load();
     out.lpChecks = st->lpChecks.load();

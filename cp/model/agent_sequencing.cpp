@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// MissionModel::postAgentSequencing (docs/design/model.md "Cost bounds", agent sequencing): an agent
+// MissionVars::postAgentSequencing (docs/design/model.md "Cost bounds", agent sequencing): an agent
 // serving r1 and then r2 (at another location, r2 starting at or after r1's last layer) travels
 // between them, so tau(r2.from) - tau(r1.to) >= its shortest travel l1 -> l2. Once assignments are
 // fixed this bounds the horizon before any route is branched; the per-gap leg timing only sees
@@ -10,14 +10,14 @@
 #include <algorithm>
 
 #include "cp/model/cost_bounds.hpp"
-#include "cp/model/mission_model.hpp"
+#include "cp/model/mission_vars.hpp"
 #include "propagators/layer_distance.hpp"
 
 namespace redplan::cp {
 
 using namespace Gecode;
 
-void MissionModel::postAgentSequencing(const IntVarArgs& durations) {
+void MissionVars::postAgentSequencing(Home home, const IntVarArgs& durations) {
   const auto& in = *instance_;
   const int R = in.requirementCount(), L = in.locationCount();
   const int cap = std::max(0, in.horizonMax) + 1;  // "unreachable" clipped: times >= cap fails
@@ -33,8 +33,8 @@ void MissionModel::postAgentSequencing(const IntVarArgs& durations) {
         if (r1 == r2 || q1.location == q2.location || in.layerOf(q1.to) > in.layerOf(q2.from)) continue;
         const int travel = std::min(cap, d[static_cast<std::size_t>(q1.location * L + q2.location)]);
         if (travel <= 0) continue;
-        BoolVar both = expr(*this, assigned(r1, a) && assigned(r2, a));
-        linear(*this, IntArgs({1, -1}), IntVarArgs({times_[q2.from], times_[q1.to]}), IRT_GQ, travel,
+        BoolVar both = expr(home, assigned(r1, a) && assigned(r2, a));
+        linear(home, IntArgs({1, -1}), IntVarArgs({times_[q2.from], times_[q1.to]}), IRT_GQ, travel,
                Reify(both, RM_IMP));
         facts.facts.push_back({in.layerOf(q1.to), in.layerOf(q2.from), travel});
         factBools << both;
@@ -42,7 +42,7 @@ void MissionModel::postAgentSequencing(const IntVarArgs& durations) {
   }
   if (factBools.size() > 0 && durations.size() == R) {
     for (const auto& q : in.requirements) facts.intervals.emplace_back(in.layerOf(q.from), in.layerOf(q.to));
-    propagators::layerDistance(*this, gaps_, factBools, durations, std::move(facts));
+    propagators::layerDistance(home, gaps_, factBools, durations, std::move(facts));
   }
 }
 

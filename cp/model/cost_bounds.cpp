@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cp/model/mission_model.hpp"
+#include "cp/model/mission_vars.hpp"
 
 namespace redplan::cp {
 
@@ -147,7 +147,7 @@ long long missionPowerFloor(const ModelInstance& in) {
   return best;
 }
 
-void postArrivalBounds(MissionModel& m) {
+void postArrivalBounds(Home home, const MissionVars& m) {
   const auto& in = m.instance();
   const int R = in.requirementCount(), T = in.typeCount(), A = in.agentCount();
   const int K = in.layerCount(), L = in.locationCount();
@@ -161,7 +161,7 @@ void postArrivalBounds(MissionModel& m) {
     if (req.start) continue;
     IntVar ts = m.times()[req.from];
     if (const int lb = startLb[static_cast<std::size_t>(r)]; lb > 0)
-      rel(m, ts, IRT_GQ, std::min(cap, lb), Reify(m.satisfied()[r], RM_IMP));
+      rel(home, ts, IRT_GQ, std::min(cap, lb), Reify(m.satisfied()[r], RM_IMP));
     for (int t = 0; t < T; ++t) {
       std::vector<int> v;
       for (int a = 0; a < A; ++a)
@@ -169,7 +169,7 @@ void postArrivalBounds(MissionModel& m) {
       std::sort(v.begin(), v.end());
       for (std::size_t j = 0; j < v.size(); ++j) {
         if (v[j] <= 0 || (j > 0 && v[j] == v[j - 1])) continue;
-        rel(m, ts, IRT_GQ, std::min(cap, v[j]), Reify(expr(m, m.count(r, t) >= static_cast<int>(j + 1)), RM_IMP));
+        rel(home, ts, IRT_GQ, std::min(cap, v[j]), Reify(expr(home, m.count(r, t) >= static_cast<int>(j + 1)), RM_IMP));
       }
     }
   }
@@ -184,8 +184,8 @@ void postArrivalBounds(MissionModel& m) {
     }
     if (!any) continue;
     for (int k = 1; k < K; ++k) {
-      IntVar when = expr(m, element(e, m.position(a, k)));
-      rel(m, m.layerTime(k) >= when);
+      IntVar when = expr(home, element(e, m.position(a, k)));
+      rel(home, m.layerTime(k) >= when);
     }
   }
   // (Pairwise layer bounds tau_j - tau_i >= closure(pos_i, pos_j) for every agent were measured
@@ -193,7 +193,7 @@ void postArrivalBounds(MissionModel& m) {
   // no bound, so they are not posted.)
 }
 
-IntVar postPowerFloor(MissionModel& m) {
+IntVar postPowerFloor(Home home, const MissionVars& m) {
   const auto& in = m.instance();
   const int R = in.requirementCount(), T = in.typeCount(), A = in.agentCount();
   // f = sum floor(P) used; per layer, the locations' largest requirement powers fit in f.
@@ -205,8 +205,8 @@ IntVar postPowerFloor(MissionModel& m) {
     wa << wt;
     total += wt;
   }
-  IntVar f(m, 0, static_cast<int>(std::min<long long>(total, Int::Limits::max)));
-  linear(m, wa, m.used(), IRT_EQ, f);
+  IntVar f(home, 0, static_cast<int>(std::min<long long>(total, Int::Limits::max)));
+  linear(home, wa, m.used(), IRT_EQ, f);
   const auto pLb = requirementPowerBounds(in);
   std::vector<IntVar> reqPower(static_cast<std::size_t>(R));
   IntArgs tw(w);
@@ -214,9 +214,9 @@ IntVar postPowerFloor(MissionModel& m) {
     if (in.requirement(r).start) continue;
     IntVarArgs cnt;
     for (int t = 0; t < T; ++t) cnt << m.count(r, t);
-    IntVar p(m, 0, f.max());
-    linear(m, tw, cnt, IRT_EQ, p);
-    rel(m, p >= pLb[static_cast<std::size_t>(r)] * m.satisfied()[r]);
+    IntVar p(home, 0, f.max());
+    linear(home, tw, cnt, IRT_EQ, p);
+    rel(home, p >= pLb[static_cast<std::size_t>(r)] * m.satisfied()[r]);
     reqPower[static_cast<std::size_t>(r)] = p;
   }
   for (int k = 0; k < in.layerCount(); ++k) {
@@ -228,9 +228,9 @@ IntVar postPowerFloor(MissionModel& m) {
         if (!req.start && req.location == l && in.activeAt(r, k)) here << reqPower[static_cast<std::size_t>(r)];
       }
       if (here.size() == 1) perLocation << here[0];
-      else if (here.size() > 1) perLocation << expr(m, max(here));
+      else if (here.size() > 1) perLocation << expr(home, max(here));
     }
-    if (perLocation.size() > 0) linear(m, perLocation, IRT_LQ, f);
+    if (perLocation.size() > 0) linear(home, perLocation, IRT_LQ, f);
   }
   return f;
 }

@@ -22,7 +22,7 @@
 
 namespace redplan::cp {
 
-class MissionModel;
+class MissionVars;
 
 /// Value for "cannot get there at all" in the arrival table.
 inline constexpr int kUnreachableSeconds = 1 << 29;
@@ -52,11 +52,11 @@ inline constexpr int kUnreachableSeconds = 1 << 29;
 /// Post the time bounds above: tau(ts) of a satisfied requirement from its compositions and from
 /// its counts (the j-th earliest arrival of a type serves j agents), and tau(layer k) >= earliest
 /// arrival at position(a, k).
-void postArrivalBounds(MissionModel& model);
+void postArrivalBounds(Gecode::Home home, const MissionVars& vars);
 
 /// Post the power floor and return its variable f (f = sum of floor power of the used agents,
 /// f <= true power; per layer, the largest requirement powers of the locations fit in f) for the
 /// energy bound.
-[[nodiscard]] Gecode::IntVar postPowerFloor(MissionModel& model);
+[[nodiscard]] Gecode::IntVar postPowerFloor(Gecode::Home home, const MissionVars& vars);
 
 }  // namespace redplan::cp

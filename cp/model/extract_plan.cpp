@@ -15,7 +15,7 @@
 #include "common/version.hpp"
 #include "cp/mission/mission.hpp"
 #include "cp/model/carrier_assignment.hpp"
-#include "cp/model/mission_model.hpp"
+#include "cp/model/mission_vars.hpp"
 #include "orgmodel/coalition.hpp"
 #include "propagators/leg_timing.hpp"
 
@@ -133,7 +133,7 @@ std::optional<std::vector<WrittenLeg>> writeLegs(const ModelInstance& in, const 
 
 }  // namespace
 
-Plan extractPlan(const MissionModel& model) {
+Plan extractPlan(const MissionVars& model) {
   const ModelInstance& in = model.instance();
   const auto& sem = in.options.semantics;
   const int A = static_cast<int>(in.agents.size());

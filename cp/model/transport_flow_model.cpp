@@ -1,18 +1,18 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// MissionModel::postTransportFlow: the transport flow check of the layered model (issue 6,
+// MissionVars::postTransportFlow: the transport flow check of the layered model (issue 6,
 // docs/design/model.md "Transport flow in the search"). Maps carriers and payloads of the instance onto
 // the plain tables of propagators/flow_feasibility.hpp and posts the check (and the nogood check
 // when nogoods are on). One store and one set of counters per root space: every clone of the
 // search shares them through the copied handles.
 #include <algorithm>
 
-#include "cp/model/mission_model.hpp"
+#include "cp/model/mission_vars.hpp"
 
 namespace redplan::cp {
 
 using namespace Gecode;
 
-void MissionModel::transportFlowVars(IntVarArgs& mobile, IntVarArgs& immobile, BoolVarArgs& bools) const {
+void MissionVars::transportFlowVars(IntVarArgs& mobile, IntVarArgs& immobile, BoolVarArgs& bools) const {
   const auto& in = *instance_;
   mobile = IntVarArgs();
   immobile = IntVarArgs();
@@ -23,7 +23,7 @@ void MissionModel::transportFlowVars(IntVarArgs& mobile, IntVarArgs& immobile, B
       if (!in.isMobile(a)) bools << assigned(r, a);
 }
 
-void MissionModel::postTransportFlow() {
+void MissionVars::postTransportFlow(Home home) {
   const auto& in = *instance_;
   if (in.options.flowCheck == FlowCheck::Off) return;
   auto data = std::make_shared<propagators::FlowCheckData>();
@@ -69,7 +69,7 @@ void MissionModel::postTransportFlow() {
   IntVarArgs mobile, immobile;
   BoolVarArgs bools;
   transportFlowVars(mobile, immobile, bools);
-  propagators::flowFeasibility(*this, mobile, immobile, bools, transportFlow_);
+  propagators::flowFeasibility(home, mobile, immobile, bools, transportFlow_);
 }
 
 }  // namespace redplan::cp

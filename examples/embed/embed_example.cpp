@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// A host program that embeds redplan's mission model in a Gecode space of its own, adds a side
-// constraint redplan knows nothing about (an agent kept away from a location for the whole
-// mission), solves with Gecode's BAB and prints the plan after redplan's verifier re-checked it.
+// A host program that embeds redplan's mission model in a Gecode space of its own (derived from
+// Gecode::IntMinimizeSpace only: redplan::post fills its handles, its copy constructor updates
+// them), adds a side constraint redplan knows nothing about (an agent kept away from a location
+// for the whole mission) and a variable of its own (how many agents take part), solves with
+// Gecode's BAB and prints the plan after redplan's verifier re-checked it.
 //
 //   embed_example [MISSION] [AGENT] [LOCATION] [PLAN.json]
 // defaults: the installed tiny mission two-rovers-image, CoyoteIII#0 kept away from siteA (where
@@ -18,19 +20,28 @@
 
 namespace {
 
-/// The host's space: redplan's mission model plus "agent never at location".
-class Host : public redplan::MissionSpace {
+/// The host's space: redplan's mission model plus "agent never at location", and the number of
+/// agents that take part as a variable of the host's.
+class Host : public Gecode::IntMinimizeSpace {
  public:
   Host(std::shared_ptr<const redplan::ModelInstance> instance, int agent, int location)
-      : redplan::MissionSpace(std::move(instance)), agent_(agent), location_(location) {
-    const int layers = static_cast<int>(this->instance().layerOrder.size());
-    for (int k = 0; k < layers; ++k) Gecode::rel(*this, position(agent_, k), Gecode::IRT_NQ, location_);
+      : vars(redplan::post(*this, std::move(instance))),
+        agentsUsed(*this, 0, vars.instance().agentCount()) {
+    const int layers = static_cast<int>(vars.instance().layerOrder.size());
+    for (int k = 0; k < layers; ++k) Gecode::rel(*this, vars.position(agent, k), Gecode::IRT_NQ, location);
+    Gecode::linear(*this, vars.used(), Gecode::IRT_EQ, agentsUsed);
   }
-  Host(Host& other) : redplan::MissionSpace(other), agent_(other.agent_), location_(other.location_) {}
+  // Clone: redplan's handles and the host's own variable, each updated as Gecode asks.
+  Host(Host& other) : Gecode::IntMinimizeSpace(other) {
+    vars.update(*this, other.vars);
+    agentsUsed.update(*this, other.agentsUsed);
+  }
   Gecode::Space* copy() override { return new Host(*this); }
+  // What BAB minimises: redplan's cost (a host may minimise anything of its own instead).
+  Gecode::IntVar cost() const override { return vars.cost(); }
 
- private:
-  int agent_, location_;  // the host's own data (constants, so nothing to update)
+  redplan::MissionVars vars;  // handles of the mission model's variables in this space
+  Gecode::IntVar agentsUsed;  // the host's own variable
 };
 
 }  // namespace
@@ -55,7 +66,10 @@ int main(int argc, char** argv) {
   }
 
   auto root = std::make_unique<Host>(loaded.instance, agent, location);
-  redplan::postBranching(*root, request.options.search, request.options.seed);
+  // redplan's branchings on the host's handles (&Host::vars: where a clone keeps them), then the
+  // host's variable (fixed by then; a leaf must assign every variable).
+  redplan::postBranching(*root, &Host::vars, request.options.search, request.options.seed);
+  Gecode::branch(*root, root->agentsUsed, Gecode::INT_VAL_MIN());
   Gecode::BAB<Host> engine(root.get());
   std::unique_ptr<Host> best;
   while (Host* s = engine.next()) best.reset(s);  // each solution is better than the last
@@ -64,7 +78,7 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  redplan::Plan plan = redplan::extractPlan(*best);
+  redplan::Plan plan = redplan::extractPlan(best->vars);
   plan.status = engine.stopped() ? redplan::cp::PlanStatus::Feasible : redplan::cp::PlanStatus::Optimal;
   const redplan::VerificationReport report = redplan::verify(*loaded.mission, plan);
   bool respected = true;
@@ -73,6 +87,7 @@ int main(int argc, char** argv) {
       for (const auto& stay : route.stays) respected = respected && stay.location != locationName;
 
   std::cout << std::setprecision(9) << "cost " << plan.cost.cost << " (" << (engine.stopped() ? "feasible" : "optimal") << ")\n";
+  std::cout << "agents taking part: " << best->agentsUsed.val() << "\n";
   for (const auto& r : plan.requirements) {
     std::cout << "requirement " << r.id << " at " << r.location << " [" << r.from << ", " << r.to << "]:";
     for (const auto& a : r.agents) std::cout << " " << a;

@@ -12,8 +12,11 @@ namespace redplan {
 using Plan = cp::Plan;
 using VerificationReport = cp::VerificationReport;
 
-/// The plan of a solved space (every decision variable assigned): times, assignments, routes,
-/// legs and cost, status Feasible (the host knows whether its search proved optimality).
+/// The plan of a solved space, read from its handles (every decision variable assigned): times,
+/// assignments, routes, legs and cost, status Feasible (the host knows whether its search
+/// proved optimality).
+[[nodiscard]] Plan extractPlan(const MissionVars& solved);
+/// The same for redplan's own space (its member `vars`).
 [[nodiscard]] Plan extractPlan(const MissionSpace& solved);
 
 /// Re-check `plan` against `mission` with redplan's verifier (which shares no code with the

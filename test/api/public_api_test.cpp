@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The public API (include/redplan/): a host space built only from it reaches the same first plan
+// The public API (include/redplan/): a host space that derives from no redplan class (only from
+// Gecode::IntMinimizeSpace) posts the mission model into its own Home, keeps the handles and
+// updates them in its copy constructor; with redplan's branchings it reaches the same first plan
 // as `redplan solve --strategy dfs` (search::solve, the solve command's driver) with the same
 // seed on the paper mission, and the plan verifies; a side constraint of the host changes the
 // plan and is respected; loading bad input reports diagnostics instead of throwing.
@@ -16,17 +18,28 @@
 
 namespace {
 
-/// A host with no constraint of its own, or with one agent kept away from one location.
-class Host : public redplan::MissionSpace {
+/// A host of its own (a plain Gecode space) with no constraint of its own, or with one agent kept
+/// away from one location. Its own variable `marker` (a copy of the cost) checks that the
+/// host's update and redplan's update live side by side.
+class Host : public Gecode::IntMinimizeSpace {
  public:
   explicit Host(std::shared_ptr<const redplan::ModelInstance> in, int agent = -1, int location = -1)
-      : redplan::MissionSpace(std::move(in)) {
+      : vars(redplan::post(*this, std::move(in))),
+        marker(*this, Gecode::Int::Limits::min, Gecode::Int::Limits::max) {
+    Gecode::rel(*this, marker, Gecode::IRT_EQ, vars.cost());
     if (agent < 0) return;
-    for (int k = 0; k < static_cast<int>(instance().layerOrder.size()); ++k)
-      Gecode::rel(*this, position(agent, k), Gecode::IRT_NQ, location);
+    for (int k = 0; k < static_cast<int>(vars.instance().layerOrder.size()); ++k)
+      Gecode::rel(*this, vars.position(agent, k), Gecode::IRT_NQ, location);
   }
-  Host(Host& other) : redplan::MissionSpace(other) {}
+  Host(Host& other) : Gecode::IntMinimizeSpace(other) {
+    vars.update(*this, other.vars);
+    marker.update(*this, other.marker);
+  }
   Gecode::Space* copy() override { return new Host(*this); }
+  Gecode::IntVar cost() const override { return vars.cost(); }
+
+  redplan::MissionVars vars;
+  Gecode::IntVar marker;
 };
 
 /// The plan as JSON without what differs between producers of the same plan (statistics,
@@ -65,11 +78,12 @@ TEST_SUITE("api") {
     const auto loaded = load("paper/lunar-transterra.xml", options);
 
     Host root(loaded.instance);
-    redplan::postBranching(root, options.search, options.seed);
+    redplan::postBranching(root, &Host::vars, options.search, options.seed);
     Gecode::DFS<Host> dfs(&root);
     std::unique_ptr<Host> first(dfs.next());
     REQUIRE(first);
-    const redplan::Plan hostPlan = redplan::extractPlan(*first);
+    CHECK(first->marker.val() == first->vars.cost().val());
+    const redplan::Plan hostPlan = redplan::extractPlan(first->vars);
     const auto report = redplan::verify(*loaded.mission, hostPlan);
     CHECK(report.valid());
 
@@ -77,6 +91,42 @@ TEST_SUITE("api") {
     REQUIRE(solved.best);
     CHECK(comparable(hostPlan) == comparable(*solved.best));
     CHECK(hostPlan.cost.cost == doctest::Approx(solved.best->cost.cost).epsilon(1e-12));
+  }
+
+  TEST_CASE("every branching: the host's first DFS plan is the one of redplan's own space") {
+    // The value functions of the branchings read the handles of the space they branch in
+    // (through the host's locator): each variant must choose as on redplan's MissionSpace.
+    struct Variant {
+      const char* name;
+      redplan::search::Branching branching;
+      bool affinity;
+    };
+    for (const Variant& v : {Variant{"staged", redplan::search::Branching::Staged, false},
+                             Variant{"staged + payload affinity", redplan::search::Branching::Staged, true},
+                             Variant{"model-default", redplan::search::Branching::ModelDefault, false},
+                             Variant{"staged-agent-routes", redplan::search::Branching::StagedAgentRoutes, false}}) {
+      CAPTURE(v.name);
+      redplan::PlannerOptions options;
+      options.search.branching = v.branching;
+      options.search.payloadAffinity = v.affinity;
+      options.search.randomTieBreak = v.affinity;
+      options.seed = 11;
+      const auto loaded = load("paper/lunar-transterra.xml", options);
+      Host host(loaded.instance);
+      redplan::postBranching(host, &Host::vars, options.search, options.seed);
+      redplan::MissionSpace own(loaded.instance);
+      redplan::postBranching(own, options.search, options.seed);
+      Gecode::Search::Options so;
+      so.stop = Gecode::Search::Stop::node(20000);  // a first plan takes ~1400 nodes today
+      Gecode::DFS<Host> hostDfs(&host, so);
+      Gecode::DFS<redplan::MissionSpace> ownDfs(&own, so);
+      std::unique_ptr<Host> h(hostDfs.next());
+      std::unique_ptr<redplan::MissionSpace> o(ownDfs.next());
+      REQUIRE(h);  // every variant finds a plan of the paper mission within the limit
+      REQUIRE(o);
+      CHECK(hostDfs.statistics().node == ownDfs.statistics().node);
+      CHECK(comparable(redplan::extractPlan(h->vars)) == comparable(redplan::extractPlan(*o)));
+    }
   }
 
   TEST_CASE("a host's side constraint changes the optimum and the plan respects it") {
@@ -87,12 +137,12 @@ TEST_SUITE("api") {
     REQUIRE(coyote >= 0);
     REQUIRE(siteA >= 0);
     auto best = [&](Host& root) {
-      redplan::postBranching(root, options.search, options.seed);
+      redplan::postBranching(root, &Host::vars, options.search, options.seed);
       Gecode::BAB<Host> bab(&root);
       std::unique_ptr<Host> last;
       while (Host* s = bab.next()) last.reset(s);
       REQUIRE(last);
-      return redplan::extractPlan(*last);
+      return redplan::extractPlan(last->vars);
     };
     auto visits = [](const redplan::Plan& plan, const std::string& agent, const std::string& location) {
       for (const auto& route : plan.agents)

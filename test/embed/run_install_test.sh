@@ -4,10 +4,14 @@
 # mission two-rovers-image with CoyoteIII#0 kept away from siteA, and check that
 #   - redplan's own optimum (installed `redplan solve`) sends CoyoteIII#0 to siteA (the side
 #     constraint bites),
-#   - the example's plan passes the installed `redplan verify`, and CoyoteIII#0 never is at siteA.
+#   - the example's plan passes the installed `redplan verify`, and CoyoteIII#0 never is at siteA,
+#   - the example's space derives from no redplan class (it posts the model into its own Home).
 # Usage: run_install_test.sh SOURCE_DIR BUILD_DIR [COMPILER_LAUNCHER]
 set -eu
 src=$1 build=$2 launcher=${3:-}
+if grep -nE 'public +redplan::' "$src/examples/embed/embed_example.cpp"; then
+  echo "FAIL: the example's space derives from a redplan class; it must post into its own Home"; exit 1
+fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 prefix=$tmp/prefix

@@ -119,7 +119,7 @@ std::pair<int, int> sequencingAfterAssignment(const std::shared_ptr<const cp::Mo
     REQUIRE(r >= 0);
     for (int a = 0; a < static_cast<int>(agentNames.size()); ++a) {
       const bool serves = std::find(q.agents.begin(), q.agents.end(), agentNames[static_cast<std::size_t>(a)]) != q.agents.end();
-      Gecode::rel(root, root.assigned(r, a), Gecode::IRT_EQ, serves ? 1 : 0);
+      Gecode::rel(root, root.vars.assigned(r, a), Gecode::IRT_EQ, serves ? 1 : 0);
     }
   }
   REQUIRE(root.status() != Gecode::SS_FAILED);
@@ -132,11 +132,11 @@ std::pair<int, int> sequencingAfterAssignment(const std::shared_ptr<const cp::Mo
       const auto& q2 = in.requirements[static_cast<std::size_t>(r2)];
       if (r1 == r2 || q1.location == q2.location || in.layerOf(q1.to) > in.layerOf(q2.from)) continue;
       for (int a = 0; a < static_cast<int>(in.agents.size()); ++a) {
-        if (!root.assigned(r1, a).one() || !root.assigned(r2, a).one()) continue;
+        if (!root.vars.assigned(r1, a).one() || !root.vars.assigned(r2, a).one()) continue;
         const int travel = closure[static_cast<std::size_t>(in.agents[static_cast<std::size_t>(a)].type)]
                                   [static_cast<std::size_t>(q1.location * L + q2.location)];
         ++all;
-        established += root.times()[q2.from].min() >= root.times()[q1.to].min() + travel;
+        established += root.vars.times()[q2.from].min() >= root.vars.times()[q1.to].min() + travel;
       }
     }
   return {established, all};
