@@ -34,7 +34,7 @@ using namespace redplan;
 namespace {
 
 constexpr std::uint32_t kPartialOrderMissions = 24;
-constexpr std::uint32_t kFerryMissions = 12;
+constexpr std::uint32_t kFerryMissions = 16;
 constexpr double kTolerance = 1e-6;
 
 /// Outcome counts of a family.
@@ -153,6 +153,7 @@ TEST_CASE("exact enumeration: partially ordered tiny missions match the exhausti
 
 TEST_CASE("exact enumeration: ferry missions need several legs in one gap and match the exhaustive optimum") {
   Tally tally;
+  int chains = 0;  // missions whose timepoints form a chain
   cp::LoadOptions load;
   load.catalog = orgmodel::Catalog::fromEnvironment();
   for (std::uint32_t seed = 1; seed <= kFerryMissions; ++seed) {
@@ -161,6 +162,8 @@ TEST_CASE("exact enumeration: ferry missions need several legs in one gap and ma
     INFO(tiny.xml);
     const auto exact = compare(tiny.xml, fmt::format("ferry-{}", seed), tally);
     REQUIRE(exact.optimum);  // every ferry mission has a plan (two trips)
+    if (tiny.timeline.empty()) continue;  // no chain: the layered reference needs one order
+    ++chains;
     // The one-leg-per-gap optimum over the chain's layers (the model's old restriction).
     auto loaded = cp::loadMissionText(tiny.xml, fmt::format("ferry-{}.xml", seed), load);
     REQUIRE(loaded.mission);
@@ -173,9 +176,11 @@ TEST_CASE("exact enumeration: ferry missions need several legs in one gap and ma
   }
   MESSAGE(kFerryMissions, " ferry missions: ", tally.exact, " matched exactly (optimal/infeasible), ", tally.restricted,
           " optimal-under-restriction, ", tally.restrictedInfeasible, " infeasible-under-restriction, ", tally.limit,
-          " stopped by a limit; the exhaustive optimum beats one leg per gap on ", tally.beatsOneLeg, "\n", tally.lines);
+          " stopped by a limit; the exhaustive optimum beats one leg per gap on ", tally.beatsOneLeg, " of ", chains,
+          " chains\n", tally.lines);
   // The family really needs several legs in one gap (so this test can fail a one-leg solver).
-  CHECK(tally.beatsOneLeg >= static_cast<int>(kFerryMissions) / 2);
+  CHECK(chains >= static_cast<int>(kFerryMissions) / 2);
+  CHECK(tally.beatsOneLeg >= chains / 2);
 }
 
 TEST_CASE("exact enumeration: the issue's bundled missions (ferry, renumbered partial-order visits)") {

@@ -155,8 +155,9 @@ inline TinyMission generatePartialOrderMission(std::uint32_t seed) {
 /// immobile agents (BaseCamps, sometimes one Payload) at the depot on [t0,t1]; a site 300-2000 m
 /// away needs 3 or 4 BaseCamps (and sometimes the Payload) on [t2,t3], so the carrier must make
 /// two loaded trips within the gap [t1,t2]; sometimes a second site needs the SherpaTT or a
-/// BaseCamp on [t4,t5] after t3, and sometimes [t2,t3] must last a minimum. The timepoints form a
-/// chain (`timeline`), so the layered one-leg-per-gap reference (exhaustive_enumerator.hpp) applies.
+/// BaseCamp on [t4,t5] after t3 (or unordered against [t2,t3]), and sometimes [t2,t3] must last a
+/// minimum. Chain missions give their `timeline` (the layered one-leg-per-gap reference,
+/// exhaustive_enumerator.hpp, applies to them); unordered ones an empty one.
 inline TinyMission generateFerryMission(std::uint32_t seed) {
   std::mt19937 rng(seed * 104729u + 7u);
   auto draw = [&](int lo, int hi) { return lo + static_cast<int>(rng() % static_cast<std::uint32_t>(hi - lo + 1)); };
@@ -182,10 +183,16 @@ inline TinyMission generateFerryMission(std::uint32_t seed) {
     timeline.push_back("t4");
     timeline.push_back("t5");
   }
-  for (std::size_t k = 0; k + 1 < timeline.size(); ++k)
-    xml += fmt::format("      <lessThan lval=\"{}\" rval=\"{}\"/>\n", timeline[k], timeline[k + 1]);
+  // A third of the missions with a second site leave its visit unordered against [t2,t3] (t1 < t4
+  // only): no chain then. Drawn from its own generator so the chain missions stay as they were.
+  const bool unordered = second && std::mt19937(seed * 31u + 5u)() % 3 == 0;
+  for (std::size_t k = 0; k + 1 < timeline.size(); ++k) {
+    const bool free = unordered && timeline[k] == "t3";
+    xml += fmt::format("      <lessThan lval=\"{}\" rval=\"{}\"/>\n", free ? "t1" : timeline[k], timeline[k + 1]);
+  }
   if (draw(0, 2) == 0) xml += fmt::format("      <duration min=\"{}\"><from>t2</from><to>t3</to></duration>\n", draw(1, 10) * 60);
   xml += "    </temporal-constraints>\n  </constraints>\n</mission>\n";
+  if (unordered) timeline.clear();
   return {seed, std::move(xml), std::move(timeline)};
 }
 
