@@ -21,8 +21,9 @@ function(redplan_test_folder folder)
   target_link_libraries(test_${name} PRIVATE redplan_test_main ${ARGN}
     fmt::fmt nlohmann_json::nlohmann_json)
   add_dependencies(test_${name} redplan)
+  # Corpus tests exit 77 when ../shared/corpus is absent (test/corpus.hpp): ctest says "skipped".
   doctest_discover_tests(test_${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES TIMEOUT 600)
+    PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 ENVIRONMENT REDPLAN_CTEST_SKIP_CODE=77)
 endfunction()
 
 redplan_test_folder(common       redplan_common)

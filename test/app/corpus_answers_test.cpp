@@ -19,6 +19,7 @@
 #include <unistd.h>
 #include <vector>
 
+#include "test/corpus.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -70,10 +71,7 @@ std::vector<fs::path> corpusMissions() {
 
 TEST_SUITE("app") {
 TEST_CASE("corpus answers: every corpus mission file gets a plan, a proof of infeasibility, a precise error or a limit") {
-  if (!redplan::test::corpusAvailable()) {
-    MESSAGE("SKIPPED: corpus not found at " << kCorpusDir);
-    return;
-  }
+  REDPLAN_SKIP_WITHOUT_CORPUS();
   constexpr double kLimit = 0.5;
   const auto files = corpusMissions();
   CHECK(files.size() >= 50);

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "test/redplan_process.hpp"
+#include "test/corpus.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -66,10 +67,7 @@ double scoreOf(const fs::path& mission, const fs::path& plan) {
 
 TEST_SUITE("app") {
 TEST_CASE("upstream comparison: redplan's verified cost is at most every stored upstream solution's") {
-  if (!redplan::test::corpusAvailable()) {
-    MESSAGE("SKIPPED: corpus not found at " << kCorpusDir.string());
-    return;
-  }
+  REDPLAN_SKIP_WITHOUT_CORPUS();
   const fs::path samples = kCorpusDir / "templ/test/data/solution_simulation/sample_mission";
   REQUIRE(fs::is_directory(samples));
   const fs::path tmp = fs::temp_directory_path() / ("redplan_upstream_cmp_" + std::to_string(getpid()));

@@ -21,6 +21,7 @@
 
 #include "cp/plan/plan_loading.hpp"
 #include "test/shell_run.hpp"
+#include "test/corpus.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -297,10 +298,7 @@ TEST_CASE("view: a cartesian mission renders, and the page names no http or http
 
 TEST_CASE("view: a latitude/longitude corpus mission renders") {
   REQUIRE_CHROMIUM(exe);
-  if (!redplan::test::corpusAvailable()) {
-    MESSAGE("SKIPPED: corpus not found at " << kCorpusDir);
-    return;
-  }
+  REDPLAN_SKIP_WITHOUT_CORPUS();
   const fs::path mission = kCorpusDir / "templ/test/data/scenarios/should_succeed/0.xml";
   const fs::path plan = scratch("corpus0.json"), page = scratch("corpus0.html");
   REQUIRE(shell(redplanCmd("solve " + mission.string() + " --time-limit 2 --out " + plan.string() + " --view " +

@@ -5,6 +5,7 @@
 
 #include "orgmodel/loader.hpp"
 #include "orgmodel/vocabulary.hpp"
+#include "test/corpus.hpp"
 #include "test_paths.hpp"
 
 using namespace redplan;
@@ -71,10 +72,7 @@ TEST_SUITE("orgmodel") {
   }
 
   TEST_CASE("loader: the TemPl copy of the TransTerrA files through an explicit catalog") {
-    if (!test::corpusAvailable()) {
-      MESSAGE("SKIPPED: corpus not found at " << test::kCorpusDir);
-      return;
-    }
+    REDPLAN_SKIP_WITHOUT_CORPUS();
     const auto dir = test::kCorpusDir / "templ/test/data/solution_simulation/organization_model";
     const std::string rr = "http://www.rock-robotics.org/";
     Catalog templ;  // no search path: everything must come from the explicit map

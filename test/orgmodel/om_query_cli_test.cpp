@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 
 #include "orgmodel/toml_io.hpp"
+#include "test/corpus.hpp"
 #include "test_paths.hpp"
 
 using namespace redplan;
@@ -61,10 +62,7 @@ TEST_SUITE("orgmodel") {
   }
 
   TEST_CASE("om query cli: corpus TransTerrA OWL with --survival 0.95 reports 0.7718 and 0.8104") {
-    if (!test::corpusAvailable()) {
-      MESSAGE("SKIPPED: corpus not found at " << test::kCorpusDir.string());
-      return;
-    }
+    REDPLAN_SKIP_WITHOUT_CORPUS();
     const auto owl = test::kCorpusDir / "templ/test/data/solution_simulation/organization_model/om-project-transterra.owl";
     CHECK(reliabilityOf("om query " + q(owl) + " --agents SherpaTT:1 --functions LocationImageProvider --survival 0.95 --json") ==
           doctest::Approx(0.7718).epsilon(5e-5));

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "orgmodel/loader.hpp"
+#include "test/corpus.hpp"
 #include "test_paths.hpp"
 
 using namespace redplan;
@@ -38,10 +39,7 @@ const std::map<std::string, std::vector<std::string>>& brokenFiles() {
 
 TEST_SUITE("orgmodel") {
   TEST_CASE("owl corpus: every ontology file loads or fails with the documented reason") {
-    if (!test::corpusAvailable()) {
-      MESSAGE("SKIPPED: corpus not found at " << test::kCorpusDir);
-      return;
-    }
+    REDPLAN_SKIP_WITHOUT_CORPUS();
     Catalog catalog{{test::kMissionsDir / "orgmodels" / "owl"}, {}};
     Diagnostics catalogDiags;
     REQUIRE(catalog.addCatalogFile(test::kMissionsDir / "orgmodels/owl/corpus-catalog.toml", catalogDiags));

@@ -15,6 +15,7 @@
 #include "orgmodel/loader.hpp"
 #include "orgmodel/support.hpp"
 #include "orgmodel/vocabulary.hpp"
+#include "test/corpus.hpp"
 #include "test_paths.hpp"
 
 namespace redplan::test {
@@ -79,11 +80,5 @@ struct StringMaker<redplan::orgmodel::SupportKind> {
 };
 }  // namespace doctest
 
-/// Skip the rest of a test case loudly when the corpus is absent.
-#define REDPLAN_REQUIRE_CORPUS()                                                            \
-  do {                                                                                      \
-    if (!redplan::test::corpusAvailable()) {                                                \
-      MESSAGE("SKIPPED: corpus not found at " << redplan::test::kCorpusDir.string());       \
-      return;                                                                               \
-    }                                                                                       \
-  } while (0)
+/// Skip the rest of a test case when the corpus is absent (test/corpus.hpp: ctest reports it skipped).
+#define REDPLAN_REQUIRE_CORPUS() REDPLAN_SKIP_WITHOUT_CORPUS()

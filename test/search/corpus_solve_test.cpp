@@ -12,16 +12,14 @@
 #include "cp/mission/mission_reader.hpp"
 #include "cp/plan/verifier.hpp"
 #include "search/solve.hpp"
+#include "test/corpus.hpp"
 #include "test_paths.hpp"
 
 using namespace redplan;
 
 TEST_SUITE("search") {
 TEST_CASE("solve corpus: solvable missions give verified plans, infeasible ones are proved infeasible") {
-  if (!test::corpusAvailable()) {
-    MESSAGE("SKIPPED: corpus not found at " << test::kCorpusDir);
-    return;
-  }
+  REDPLAN_SKIP_WITHOUT_CORPUS();
   std::ifstream list(test::kSourceDir / "benchmarks" / "solve_missions.txt");
   REQUIRE(list);
   std::string line;
@@ -58,8 +56,9 @@ TEST_CASE("solve corpus: solvable missions give verified plans, infeasible ones 
     for (const auto& v : report.violations) all += std::string(cp::toString(v.kind)) + ": " + v.message + "\n";
     INFO(all);
     CHECK(report.valid());
-    REQUIRE(r.bound);
-    CHECK(*r.bound <= r.best->cost.cost + 1e-9);
+    // The root bound against the plan's cost: the proved optimum where the run proves it (r.bound
+    // itself is min(root bound, cost) by construction and could not fail this).
+    CHECK(r.stats.rootBound <= r.best->cost.cost + 2e-4);  // integer cost resolution, docs/model.md
   }
   CHECK(solvable >= 15);
   CHECK(infeasible >= 1);

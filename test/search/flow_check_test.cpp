@@ -15,6 +15,7 @@
 #include "cp/mission/mission_reader.hpp"
 #include "cp/plan/verifier.hpp"
 #include "search/solve.hpp"
+#include "test/corpus.hpp"
 #include "test_paths.hpp"
 
 using namespace redplan;
@@ -81,10 +82,7 @@ TEST_CASE("flow check: carriers-too-few is infeasible with the flow check on") {
 }
 
 TEST_CASE("flow check: corpus missions that force payload transport") {
-  if (!test::corpusAvailable()) {
-    MESSAGE("SKIPPED: corpus not found at " << test::kCorpusDir);
-    return;
-  }
+  REDPLAN_SKIP_WITHOUT_CORPUS();
   const auto dir = test::kCorpusDir / "templ" / "test" / "data" / "scenarios";
   for (const char* m : {"3.xml", "3_test-immobile-10.xml", "3_test-one-immobile.xml", "3_test-one-immobile-complete.xml",
                         "4.xml", "5.xml"})

@@ -13,6 +13,7 @@
 #include <set>
 
 #include "search/planner_options.hpp"
+#include "test/corpus.hpp"
 #include "test_paths.hpp"
 
 namespace {
@@ -175,10 +176,7 @@ TEST_CASE("planner options: an upstream TemPl configuration maps meaningful keys
 }
 
 TEST_CASE("planner options: the shipped upstream configurations load without errors") {
-  if (!redplan::test::corpusAvailable()) {
-    MESSAGE("SKIPPED: corpus not found at " << redplan::test::kCorpusDir);
-    return;
-  }
+  REDPLAN_SKIP_WITHOUT_CORPUS();
   int loaded = 0;
   for (const auto& e : fs::directory_iterator(redplan::test::kCorpusDir / "templ/test/data/configuration")) {
     std::ifstream in(e.path());

@@ -4,6 +4,8 @@
 // infeasible ones are proved Infeasible; a run repeats from its seed; ψ_m = 1 never lowers safety.
 #include <doctest/doctest.h>
 
+#include <limits>
+
 #include <utility>
 
 #include <memory>
@@ -65,6 +67,19 @@ PlannerOptions optionsFor(Strategy s) {
 
 const Strategy kStrategies[] = {Strategy::Bab, Strategy::RbsLuby, Strategy::RbsGeometric, Strategy::Lns};
 
+/// How far the model's integer cost may lie from the exact cost (docs/model.md "Cost resolution").
+constexpr double kCostResolutionSlack = 2e-4;
+
+/// The optimum BAB proves for `mission`, or +infinity when it proves nothing within 30 s (the
+/// paper mission: then the comparison with the root bound is vacuous, the plan's cost check stays).
+double provedOptimum(const std::shared_ptr<const cp::Mission>& mission) {
+  PlannerOptions o = optionsFor(Strategy::Bab);
+  o.search.timeLimitSeconds = 0;
+  o.search.nodeLimit = 200000;
+  auto r = solve(mission, o);
+  return r.status == SolveStatus::Optimal && r.best ? r.best->cost.cost : std::numeric_limits<double>::infinity();
+}
+
 }  // namespace
 
 TEST_SUITE("search") {
@@ -90,6 +105,9 @@ TEST_CASE("solve: solvable tiny missions end optimal with verified plans under e
       REQUIRE(r.bound);
       CHECK(*r.bound == doctest::Approx(r.best->cost.cost));
       CHECK(r.gap.value_or(1) == doctest::Approx(0.0));
+      // The root bound (before any branching) is a lower bound of the proved optimum, up to the
+      // integer cost's resolution (docs/model.md "Cost resolution": SAF floored to 1e-5, x 10).
+      CHECK(r.stats.rootBound <= r.best->cost.cost + kCostResolutionSlack);
       // All complete strategies agree on the optimum.
       if (!optimum) optimum = r.best->cost.cost;
       CHECK(r.best->cost.cost == doctest::Approx(*optimum).epsilon(1e-9));
@@ -128,9 +146,10 @@ TEST_CASE("solve: DFS and a short limit give verified plans reported as feasible
     CHECK((r.best->status == cp::PlanStatus::Feasible));
     CHECK(cp::verifyPlan(*mission, *r.best, r.best->options).valid());
     CHECK(obs.invalid == 0);
-    REQUIRE(r.bound);
-    CHECK(*r.bound <= r.best->cost.cost + 1e-9);
-    CHECK(*r.gap >= 0);
+    // (bound <= cost and gap >= 0 hold by construction here: solve reports min(root bound, cost).)
+    // The root bound is a lower bound of every plan, the proved optimum included.
+    CHECK(r.stats.rootBound <= r.best->cost.cost + kCostResolutionSlack);
+    CHECK(r.stats.rootBound <= provedOptimum(mission) + kCostResolutionSlack);
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include "cp/mission/mission_reader.hpp"
 #include "cp/mission/mission_writer.hpp"
+#include "test/corpus.hpp"
 #include "test_paths.hpp"
 
 using namespace redplan;
@@ -59,10 +60,7 @@ TEST_SUITE("cp/mission") {
   }
 
   TEST_CASE("writer: read -> write -> read is the identity on every corpus mission that loads") {
-    if (!test::corpusAvailable()) {
-      MESSAGE("SKIPPED: corpus not found at " << test::kCorpusDir.string());
-      return;
-    }
+    REDPLAN_SKIP_WITHOUT_CORPUS();
     CHECK(checkRoundTrips(missionFiles(test::kCorpusDir / "templ")) >= 40);
   }
 

@@ -12,6 +12,7 @@
 #include "cp/model/mission_model.hpp"
 #include "cp/plan/verifier.hpp"
 #include "first_plan.hpp"
+#include "test/corpus.hpp"
 #include "test_paths.hpp"
 
 using namespace redplan;
@@ -39,10 +40,7 @@ void check(const std::filesystem::path& file, Expect expect) {
 
 TEST_SUITE("cp/model") {
   TEST_CASE("mission model: corpus missions marked solvable give verified plans") {
-    if (!test::corpusAvailable()) {
-      MESSAGE("SKIPPED: corpus not found at " << test::kCorpusDir.string());
-      return;
-    }
+    REDPLAN_SKIP_WITHOUT_CORPUS();
     const auto dir = test::kCorpusDir / "templ/test/data/scenarios/should_succeed";
     for (const char* f : {"0.xml", "0_deviation-0.xml", "1.xml", "2.xml", "3.xml", "3_test-immobile-10.xml", "4.xml",
                           "5.xml", "5-cartesian.xml", "6.xml", "7.xml", "0_test-simple-mission-0.xml",
@@ -56,10 +54,7 @@ TEST_SUITE("cp/model") {
   }
 
   TEST_CASE("mission model: infeasible corpus missions are proved infeasible") {
-    if (!test::corpusAvailable()) {
-      MESSAGE("SKIPPED: corpus not found at " << test::kCorpusDir.string());
-      return;
-    }
+    REDPLAN_SKIP_WITHOUT_CORPUS();
     // 1 Sherpa and 1 Payload cannot serve overlapping Payload requirements at b3 and b5.
     check(test::kCorpusDir / "templ/test/data/scenarios/should_fail/3_test-immobile-10.xml", Expect::Infeasible);
     // Filed as solvable upstream, but all-distinct and all-equal over requirements 0,1 leave no

@@ -16,6 +16,7 @@
 #include "cp/plan/verifier.hpp"
 #include "orgmodel/agent_properties.hpp"
 #include "first_plan.hpp"
+#include "test/corpus.hpp"
 #include "test_paths.hpp"
 
 using namespace redplan;
@@ -62,10 +63,7 @@ void checkTransport(const std::filesystem::path& file) {
 
 TEST_SUITE("cp/model") {
   TEST_CASE("carrier legs: corpus transport missions ride within each carrier's capacity") {
-    if (!test::corpusAvailable()) {
-      MESSAGE("SKIPPED: corpus not found at " << test::kCorpusDir.string());
-      return;
-    }
+    REDPLAN_SKIP_WITHOUT_CORPUS();
     const auto dir = test::kCorpusDir / "templ/test/data/scenarios/should_succeed";
     for (const char* f : {"2.xml", "3.xml", "3_test-immobile-10.xml", "3_test-one-immobile.xml",
                           "3_test-one-immobile-complete.xml", "4.xml", "5.xml"})

@@ -14,6 +14,7 @@
 #include "cp/plan/plan_loading.hpp"
 #include "orgmodel/agent_properties.hpp"
 #include "orgmodel/vocabulary.hpp"
+#include "test/corpus.hpp"
 #include "test_paths.hpp"
 
 using namespace redplan;
@@ -93,10 +94,7 @@ TEST_SUITE("cp/plan") {
   }
 
   TEST_CASE("upstream energy: logged kWh = sum of our model's nominal power x upstream horizon") {
-    if (!test::corpusAvailable()) {
-      MESSAGE("SKIPPED: corpus not found at " << test::kCorpusDir);
-      return;
-    }
+    REDPLAN_SKIP_WITHOUT_CORPUS();
     cp::MissionSource src;
     src.missionFile = (test::kCorpusDir / "templ/test/data/solution_simulation/sample_mission/test4/specs/mission.xml").string();
     auto m = cp::loadMissionFor(src, cp::SemanticOptions::upstreamCompatible());

@@ -10,6 +10,7 @@
 #include "cp/plan/plan_loading.hpp"
 #include "cp/plan/templ_import.hpp"
 #include "cp/plan/verifier.hpp"
+#include "test/corpus.hpp"
 #include "test_paths.hpp"
 
 using namespace redplan;
@@ -28,10 +29,7 @@ std::filesystem::path missionOf(const std::string& run) {
 
 TEST_SUITE("cp/plan") {
   TEST_CASE("import-templ: every upstream reference run imports, verifies and is analysed") {
-    if (!redplan::test::corpusAvailable()) {
-      MESSAGE("SKIPPED: corpus not found at " << redplan::test::kCorpusDir);
-      return;
-    }
+    REDPLAN_SKIP_WITHOUT_CORPUS();
     const SemanticOptions options = SemanticOptions::upstreamCompatible();
     std::size_t imported = 0;
     for (const char* run : {"test1/0", "test2/4", "test4/0", "test4/1", "test5/0", "test5/1", "test5/2", "test5/3",

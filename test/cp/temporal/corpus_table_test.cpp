@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "cp/temporal/instance.hpp"
+#include "test/corpus.hpp"
 #include "test_paths.hpp"
 
 using namespace redplan;
@@ -84,10 +85,7 @@ const std::vector<std::pair<std::string, Row>> kTable = {
 
 TEST_SUITE("cp/temporal") {
   TEST_CASE("corpus table: every public mission loads with the table's counts or fails as the table expects") {
-    if (!test::corpusAvailable()) {
-      MESSAGE("SKIPPED: corpus not found at " << test::kCorpusDir.string());
-      return;
-    }
+    REDPLAN_SKIP_WITHOUT_CORPUS();
     REQUIRE(kTable.size() == 52);
     LoadOptions options;
     options.catalog = orgmodel::Catalog::fromEnvironment();
