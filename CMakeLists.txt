@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # redplan — planner for reconfigurable multi-robot missions.
-# One static library per folder; the link graph is the dependency graph (docs/architecture.md):
+# One static library per folder; the link graph is the dependency graph (docs/design/architecture.md):
 #   common -> orgmodel -> cp/mission -> cp/temporal -> cp/plan -> cp/generator -> flow -> propagators -> cp/model -> search -> sim -> api -> app
 # (sim/, the failure simulation, sits after search/ because it re-plans with search::solve)
 cmake_minimum_required(VERSION 3.25)

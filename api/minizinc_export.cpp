@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // exportMiniZinc: the layered model of cp/model/mission_model.cpp written as MiniZinc. Each block
-// states one constraint family of docs/model.md with the same data; the custom propagators become
+// states one constraint family of docs/design/model.md with the same data; the custom propagators become
 // calls of the redplan globals, so fzn-redplan posts the very same propagators and other solvers
 // use the plain-MiniZinc decompositions. Redundant parts of redplan's model (cost bounds, agent
 // sequencing, layer distance, symmetry breaking, the exact transport-flow check) are left out:
@@ -59,7 +59,7 @@ std::string exportMiniZinc(const ModelInstance& in, Diagnostics& diags) {
 
   o << "% SPDX-License-Identifier: BSD-3-Clause\n"
     << "% MiniZinc model of the redplan mission " << in.missionFile << " (redplan export-mzn).\n"
-    << "% Layered model of docs/model.md: one position per agent and timepoint layer. Solve with\n"
+    << "% Layered model of docs/design/model.md: one position per agent and timepoint layer. Solve with\n"
     << "%   minizinc --solver redplan THIS.mzn        (redplan's propagators)\n"
     << "%   minizinc --solver gecode -I <prefix>/share/minizinc/redplan/decomposition THIS.mzn\n"
     << "% Objective: the cost in units of 1/" << in.options.costResolution << "; 'score' is the exact real cost.\n"

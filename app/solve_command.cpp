@@ -10,8 +10,11 @@
 // Exit codes: 0 plan found, 1 proved infeasible, 2 bad input, 3 limit reached without a plan,
 // 130 / 143 stopped by SIGINT / SIGTERM (summary and plan file as of then; a second signal ends
 // the process at once). The plan file's directory is checked before the mission is even loaded.
+// Exit codes: 0 plan found (optimal or feasible), 1 proved infeasible, 2 bad input, 3 limit reached
+// without a plan, 8 optimal only under the named restrictions, 9 infeasible only under them.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <csignal>
 #include <iostream>
@@ -21,12 +24,14 @@
 #include <set>
 
 #include "app/command_registry.hpp"
+#include "app/explanation_output.hpp"
 #include "app/mission_options.hpp"
 #include "app/output_file.hpp"
 #include "search/interrupt.hpp"
 #include "app/plan_viewer.hpp"
 #include "common/version.hpp"
 #include "cp/mission/mission_reader.hpp"
+#include "cp/plan/mission_time.hpp"
 #include "cp/plan/plan_json.hpp"
 #include "search/solve.hpp"
 
@@ -180,13 +185,23 @@ void printSummary(const search::SolveResult& r, const search::PlannerOptions& o,
   if (gSignal != 0)
     out << fmt::format("interrupted: {} stopped the search; status, plan and bound are as of then\n",
                        signalName(gSignal));
+  // What the status and bound cover: the caps always, and every restriction the search worked under.
+  out << fmt::format("caps: psi_mobile {}, psi_immobile {} (optimal means optimal within these)\n", o.model.psiMobile,
+                     o.model.psiImmobile);
+  if (r.restrictions.empty()) {
+    out << "restrictions: none (the status holds for the mission)\n";
+  } else {
+    out << "restrictions (status and bound hold only among the plans these leave):\n";
+    for (const auto& x : r.restrictions) out << fmt::format("  {}: {}\n", x.id, x.text);
+  }
   if (r.best) {
     const auto& c = r.best->cost;
     out << fmt::format("cost: {:.6f} (SAT {:.4f}, SAF {:.6f}, E {:.3f} kWh, E_max {:.3f} kWh)\n", c.cost, c.sat,
                        c.saf, c.energyKwh, c.eMaxKwh);
   }
-  if (r.bound) out << fmt::format("bound: {:.6f}\n", *r.bound);
-  if (r.gap) out << fmt::format("gap: {}\n", gapText(*r.gap));
+  if (r.bound)
+    out << fmt::format("bound: {:.6f}{}\n", *r.bound, r.restrictions.empty() ? "" : " (under the restrictions)");
+  if (r.gap) out << fmt::format("gap: {}{}\n", gapText(*r.gap), r.restrictions.empty() ? "" : " (under the restrictions)");
   const auto& e = r.stats.engine;
   out << fmt::format("search: {} strategy, seed {}, {} thread(s); nodes {} fails {} restarts {} solutions {}\n",
                      search::toString(o.search.strategy), o.seed, o.search.threads, e.nodes, e.fails, e.restarts,
@@ -202,8 +217,13 @@ void printSummary(const search::SolveResult& r, const search::PlannerOptions& o,
                        f.checks, f.lpChecks, f.failures, f.suggestions, f.seconds, f.nogoodsLearnt, f.nogoodsUsed);
   if (!r.best) return;
   const auto& p = *r.best;
+  out << "SAT: share of requirements met; SAF: lowest probability that a requirement's agents keep working "
+         "until its end; E: energy of the agents taking part; E_max: the reference energy E is divided by "
+         "(docs/semantics.md, section 4)\n";
+  auto byTime = p.times;
+  std::stable_sort(byTime.begin(), byTime.end(), [](const auto& a, const auto& b) { return a.time < b.time; });
   out << "timepoints:";
-  for (const auto& t : p.times) out << fmt::format(" {}={:.0f}s", t.name, t.time);
+  for (const auto& t : byTime) out << fmt::format(" {}={:.0f}s ({})", t.name, t.time, cp::missionTime(t.time));
   out << "\nrequirements:\n";
   for (const auto& q : p.requirements)
     out << fmt::format("  r{} {} [{}, {}]{}: {} (R = {:.4f})\n", q.id, q.location, q.from, q.to,
@@ -230,6 +250,12 @@ json summaryJson(const search::SolveResult& r, const search::PlannerOptions& o,
   json j;
   j["status"] = search::toString(r.status);
   j["interrupted"] = gSignal != 0 ? json(signalName(gSignal)) : json(nullptr);
+  json restrictions = json::array();
+  for (const auto& x : r.restrictions) restrictions.push_back({{"id", x.id}, {"text", x.text}});
+  j["restrictions"] = restrictions;
+  j["caps"] = {{"psi_mobile", o.model.psiMobile}, {"psi_immobile", o.model.psiImmobile}};
+  // A bound under restrictions bounds only the restricted plans, not the mission's optimum.
+  j["bound_under_restriction"] = !r.restrictions.empty();
   j["bound"] = r.bound ? json(*r.bound) : json(nullptr);
   j["gap"] = r.gap ? json(*r.gap) : json(nullptr);
   const auto& e = r.stats.engine;
@@ -256,6 +282,8 @@ cp::Plan emptyPlan(const search::SolveResult& r, const search::PlannerOptions& o
   p.missionFile = missionFile;
   p.options = o.model.semantics;
   p.status = search::toPlanStatus(r.status);
+  p.restrictions = r.restrictions;
+  p.caps = cp::RedundancyCaps{o.model.psiMobile, o.model.psiImmobile};
   p.cost.bound = r.bound;
   p.statistics.nodes = r.stats.engine.nodes;
   p.statistics.fails = r.stats.engine.fails;
@@ -280,7 +308,10 @@ ExitCode runSolve(const SolveArgs& args) {
       return ExitCode::BadInput;
     }
   }
-  if (args.printOptions) std::cout << search::printOptions(o) << "\n";
+  if (args.printOptions) {  // print and stop: the output is meant to become a --config file
+    std::cout << search::printOptions(o) << "\n";
+    return ExitCode::Ok;
+  }
 
   if (!args.view.empty() && !checkOutputPath(args.view, "--view", diags)) {
     std::cerr << diags.format();
@@ -319,10 +350,20 @@ ExitCode runSolve(const SolveArgs& args) {
     else
       std::cerr << d.format();
   }
-  if (o.output.json)
-    std::cout << summaryJson(result, o, observer.trace()).dump(2) << "\n";
-  else
+  std::optional<search::Explanation> why;
+  if ((result.status == search::SolveStatus::Infeasible ||
+       result.status == search::SolveStatus::InfeasibleUnderRestriction) && gSignal == 0)
+    why = search::explainInfeasible(*loaded.mission, o, {}, [&](const std::string& line) {
+      if (o.output.progress) std::cerr << line << "\n";
+    });
+  if (o.output.json) {
+    auto j = summaryJson(result, o, observer.trace());
+    if (why) j["explanation"] = explanationJson(why->items);
+    std::cout << j.dump(2) << "\n";
+  } else {
     printSummary(result, o, std::cout);
+    if (why) printExplanation(*why, std::cout);
+  }
   if (gSignal != 0) return gSignal == SIGTERM ? ExitCode::Terminated : ExitCode::Interrupted;
   switch (result.status) {
     case search::SolveStatus::Optimal:
@@ -330,6 +371,8 @@ ExitCode runSolve(const SolveArgs& args) {
     case search::SolveStatus::Infeasible: return ExitCode::NegativeResult;
     case search::SolveStatus::LimitReached: return ExitCode::LimitNoPlan;
     case search::SolveStatus::ModelError: return ExitCode::BadInput;
+    case search::SolveStatus::OptimalUnderRestriction: return ExitCode::RestrictedOptimal;
+    case search::SolveStatus::InfeasibleUnderRestriction: return ExitCode::RestrictedInfeasible;
   }
   return ExitCode::InternalError;
 }
@@ -337,13 +380,14 @@ ExitCode runSolve(const SolveArgs& args) {
 const CommandRegistration kRegistration(30, [](CLI::App& root, ExitCode& code) {
   auto args = std::make_shared<SolveArgs>();
   auto* cmd = root.add_subcommand("solve", "plan a mission: best plan, proved bound and gap (exit 0 plan, 1 infeasible, "
-                                           "2 bad input, 3 limit without plan, 130/143 stopped by "
-                                           "Ctrl-C/SIGTERM with the plan so far)");
+                                           "2 bad input, 3 limit without plan, 8 optimal and 9 infeasible only under "
+                                           "the restrictions the summary names, 130/143 stopped by Ctrl-C/SIGTERM with "
+                                           "the plan so far)");
   addMissionOptions(*cmd, args->mission);
   cmd->add_option("--config", args->config, "options file: TOML (see --print-options) or an upstream TemPl configuration XML");
   cmd->add_option("--weights", args->weights, "cost weights alpha,beta,epsilon (default 1,-100,-10)");
   cmd->add_option("--view", args->view, "also write the HTML plan viewer of the final plan to this file (see redplan view)");
-  cmd->add_flag("--print-options", args->printOptions, "print the effective options (TOML) on stdout before solving");
+  cmd->add_flag("--print-options", args->printOptions, "print the effective options (TOML, usable as --config FILE) on stdout and exit");
   addTableOptions(*cmd, *args);
   cmd->callback([args, &code] { code = runSolve(*args); });
 });

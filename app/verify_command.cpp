@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -17,7 +18,7 @@
 namespace redplan::app {
 
 void addMissionSourceOptions(CLI::App& cmd, cp::MissionSource& source) {
-  addMissionSourceOptions(cmd, source.missionFile, source.om, source.omPath);
+  addMissionSourceOptions(cmd, source.missionFile, source.om, source.omPath, source.catalogFiles);
 }
 
 std::optional<LoadedPlan> loadPlanAndMission(const std::string& command, const cp::MissionSource& source,
@@ -35,7 +36,12 @@ std::optional<LoadedPlan> loadPlanAndMission(const std::string& command, const c
     std::cerr << "redplan " << command << ": error: " << error << "\n";
     return std::nullopt;
   }
-  auto mission = cp::loadMissionFor(source, *options);
+  // Without --om, the model the plan was made with (recorded in the plan file) if its file exists.
+  cp::MissionSource from = source;
+  std::error_code ec;
+  if (from.om.empty() && !plan->modelFile.empty() && std::filesystem::is_regular_file(plan->modelFile, ec))
+    from.om = plan->modelFile;
+  auto mission = cp::loadMissionFor(from, *options);
   for (const auto& d : mission.diagnostics.items()) {
     const bool shown = showWarnings ? d.severity != Severity::Note : d.severity == Severity::Error;
     if (shown) std::cerr << d.format() << "\n";
@@ -50,14 +56,17 @@ void addSemanticOverrideOptions(CLI::App& cmd, cp::SemanticOverrides& o) {
                "one leg per timepoint slot");
   cmd.add_option("--min-activity", o.minActivitySeconds, "minimum duration of every requirement [s]");
   cmd.add_option("--rho", o.rho, "reconfiguration formula: paper|upstream");
-  cmd.add_option("--templ-compat", o.templCompat, "upstream readings of min/max-card and min/max-distinct (true|false)");
-  cmd.add_option("--allow-partial", o.allowPartial, "requirements may be left unsatisfied (true|false)");
+  // Booleans as in solve: --x, --x=true|false, --x true|false (app/main.cpp joins the last form).
+  cmd.add_flag_function("--templ-compat", [&o](std::int64_t n) { o.templCompat = n > 0; },
+                        "upstream readings of min/max-card and min/max-distinct");
+  cmd.add_flag_function("--allow-partial", [&o](std::int64_t n) { o.allowPartial = n > 0; },
+                        "requirements may be left unsatisfied");
   cmd.add_option("--alpha", o.alpha, "weight of E/E_max (default 1)");
   cmd.add_option("--beta", o.beta, "weight of SAT (default -100)");
   cmd.add_option("--epsilon", o.epsilon, "weight of SAF (default -10)");
-  cmd.add_option("--e-max", o.eMaxKwh, "E_max [kWh] (default: derived from the mission, docs/plan-format.md)");
+  cmd.add_option("--energy-max,--e-max", o.eMaxKwh, "E_max [kWh] (default: derived from the mission, docs/semantics.md)");
   // --distance-metric is the spelling of check and solve; both are accepted.
-  cmd.add_option("--distance,--distance-metric", o.distance, "distance metric: auto|euclidean|great-circle|legacy-swapped-mercator");
+  cmd.add_option("--distance,--distance-metric", o.distance, "distance metric: auto|cartesian|great-circle|legacy-swapped-mercator (euclidean = cartesian)");
   cmd.add_option("--leg-policy", o.legPolicy, "free|one-per-timepoint-slot");
 }
 
@@ -98,7 +107,7 @@ ExitCode runVerify(const VerifyArgs& args) {
 
 const CommandRegistration kRegistration{40, [](CLI::App& root, ExitCode& exitCode) {
   auto args = std::make_shared<VerifyArgs>();
-  auto* cmd = root.add_subcommand("verify", "check a plan against its mission (semantics §3, §4); exit 1 on violations, "
+  auto* cmd = root.add_subcommand("verify", "check a plan against its mission (docs/semantics.md, sections 3 and 4); exit 1 on violations, "
                                             "5 if the file records no plan");
   addMissionSourceOptions(*cmd, args->source);
   cmd->add_option("PLAN", args->planFile, "plan JSON file")->required();

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The reasoner-free inference of docs/orgmodel.md over told axioms. Why no DL reasoner: every
+// The reasoner-free inference of docs/design/orgmodel.md over told axioms. Why no DL reasoner: every
 // subsumption and requirement TemPl relies on follows from told axioms plus a small recursive
 // flattening of cardinality restrictions (reference moreorg.md §1.7), and the result is then
 // deterministic and fast.
@@ -82,8 +82,12 @@ void Inference::collectClasses() {
   const auto add = [&](const RdfTerm& t) {
     if (t.isIri() && t.value != owl("Thing") && t.value != owl("Nothing")) m_.classes[t.value].iri = t.value;
   };
-  for (const auto* t : g_.withObject(rdf("type"), owl("Class"))) add(RdfTerm{RdfTerm::Kind::Iri, t->subject, {}});
-  for (const auto* t : g_.withObject(rdf("type"), rdfs("Class"))) add(RdfTerm{RdfTerm::Kind::Iri, t->subject, {}});
+  // Anonymous class expressions (blank nodes typed owl:Class) are read where they are used, never
+  // as classes of their own: nothing can name them, and `om convert` would write them out.
+  for (const auto* t : g_.withObject(rdf("type"), owl("Class")))
+    if (!startsWith(t->subject, "_:")) add(RdfTerm{RdfTerm::Kind::Iri, t->subject, {}});
+  for (const auto* t : g_.withObject(rdf("type"), rdfs("Class")))
+    if (!startsWith(t->subject, "_:")) add(RdfTerm{RdfTerm::Kind::Iri, t->subject, {}});
   for (const auto& pred : {rdfs("subClassOf"), owl("equivalentClass")})
     for (const auto* t : g_.withPredicate(pred)) {
       if (!startsWith(t->subject, "_:")) add(RdfTerm{RdfTerm::Kind::Iri, t->subject, {}});
@@ -144,7 +148,7 @@ void Inference::readExpression(const Iri& cls, const RdfTerm& node, const RdfTri
   }
   if (const RdfTerm* inter = g_.object(node.value, owl("intersectionOf")))
     for (const auto* member : g_.list(inter->value)) readExpression(cls, *member, where);
-  // unionOf, complementOf, oneOf: not used by any organisation model; ignored (docs/orgmodel.md).
+  // unionOf, complementOf, oneOf: not used by any organisation model; ignored (docs/design/orgmodel.md).
 }
 
 void Inference::readClassAxioms(const Iri& cls) {

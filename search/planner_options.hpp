@@ -25,7 +25,7 @@
 
 namespace redplan::search {
 
-/// How the search space is explored (docs/search.md).
+/// How the search space is explored (docs/design/search.md).
 enum class Strategy {
   Dfs,           ///< depth-first search, stops at the first plan (never proves optimality)
   Bab,           ///< branch and bound on the cost
@@ -55,7 +55,7 @@ inline constexpr std::array<EnumName<Branching>, 3> kBranchingNames{{{Branching:
 
 /// Engine, restarts and limits.
 struct SearchOptions {
-  Strategy strategy = Strategy::Lns;  ///< engine (default measured best: docs/search.md "Default strategy")
+  Strategy strategy = Strategy::Lns;  ///< engine (default measured best: docs/design/search.md "Default strategy")
   double timeLimitSeconds = 60.0;     ///< wall-clock limit [s]; 0 = none
   std::int64_t nodeLimit = 0;         ///< node limit; 0 = none
   std::int64_t failLimit = 0;         ///< fail limit; 0 = none
@@ -71,6 +71,7 @@ struct SearchOptions {
   std::int64_t lnsGrowAfter = 8;      ///< LNS: double the neighbourhood fail limit after N without improvement (0 = never)
   std::int64_t lnsMaxGrowth = 128;    ///< LNS: the neighbourhood fail limit grows to at most this multiple
   bool randomTieBreak = false;        ///< break variable-selection ties at random (seeded)
+  bool payloadAffinity = true;        ///< staged: payloads stay with their carriers, carriers fetch waiting loads
   Branching branching = Branching::Staged;  ///< which branching is posted on the root
 };
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// MissionModel::postAgentSequencing (docs/model.md "Cost bounds", agent sequencing): an agent
+// MissionModel::postAgentSequencing (docs/design/model.md "Cost bounds", agent sequencing): an agent
 // serving r1 and then r2 (at another location, r2 starting at or after r1's last layer) travels
 // between them, so tau(r2.from) - tau(r1.to) >= its shortest travel l1 -> l2. Once assignments are
 // fixed this bounds the horizon before any route is branched; the per-gap leg timing only sees

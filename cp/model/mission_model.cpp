@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Posting the mission model: one post function per constraint family of docs/model.md
+// Posting the mission model: one post function per constraint family of docs/design/model.md
 // ("Constraints, and why"), called in that order by the constructor. The cost bounds
 // (cost_bounds.cpp), agent sequencing (agent_sequencing.cpp) and the transport flow check
 // (transport_flow_model.cpp) have files of their own.

@@ -12,7 +12,7 @@
 namespace redplan::cp {
 
 /// When the model checks that the immobile agents can be carried as a multi-commodity flow
-/// (propagators/flow_feasibility.hpp, docs/model.md "Transport flow in the search").
+/// (propagators/flow_feasibility.hpp, docs/design/model.md "Transport flow in the search").
 using FlowCheck = propagators::FlowCheckMode;
 
 /// Model options. A plain aggregate: the options table of search/ points into it.
@@ -22,7 +22,7 @@ struct ModelOptions {
   int psiImmobile = 0;           ///< ψ_¬m: same for immobile agents
   bool symmetryBreaking = true;  ///< lex-order interchangeable agents (same type, same start)
   bool agentSequencing = true;   ///< travel between two requirements one agent serves bounds their times
-  int horizonMaxSeconds = 0;     ///< upper bound on every timepoint [s]; 0: derived (docs/model.md)
+  int horizonMaxSeconds = 0;     ///< upper bound on every timepoint [s]; 0: derived (docs/design/model.md)
   int safetyResolution = 100000; ///< SAF is an integer in [0, safetyResolution]
   /// Restriction SAF >= this (0 = none); `redplan pareto` tightens it point by point, so
   /// "optimal" then means optimal among the plans that meet it.
@@ -30,11 +30,14 @@ struct ModelOptions {
   /// Restriction SAT >= this (fraction of requirements satisfied; 0 = none), for pareto's
   /// efficacy axis with allow-partial.
   double minEfficacy = 0;
-  int costResolution = 1000000;  ///< cost units per unit of the real-valued cost (docs/model.md)
+  int costResolution = 1000000;  ///< cost units per unit of the real-valued cost (docs/design/model.md)
+  /// Search every timepoint order the network allows (one search per linear extension, sharing the
+  /// incumbent) when there are at most this many; above, one order only (a named restriction).
+  int maxOrders = 24;
   /// Refuse to post a model whose estimate (cp/model/model_size.hpp) exceeds this; 0 = no limit.
   long long maxModelSize = 2000000;
-  FlowCheck flowCheck = FlowCheck::Leaves;  ///< transport flow check (docs/model.md)
-  bool flowNogoods = false;      ///< learn nogoods from infeasible flows (shared by all clones; measured slower, docs/model.md)
+  FlowCheck flowCheck = FlowCheck::Leaves;  ///< transport flow check (docs/design/model.md)
+  bool flowNogoods = false;      ///< learn nogoods from infeasible flows (shared by all clones; measured slower, docs/design/model.md)
   flow::FlowOptions flow;        ///< how the transport flow is solved (the flow.* options)
 };
 

@@ -6,7 +6,7 @@
 // scored by `redplan analyse --upstream-compatible` (the readings upstream used, same derived E_max),
 // so the costs are comparable. Asserted: redplan's plan verifies and its cost is <= every upstream
 // plan's cost, including the paper mission's (test2), whose one upstream plan the verifier rejects
-// and which LNS beats on energy (docs/upstream-comparison.md); where redplan proves the mission infeasible, every upstream plan must be rejected
+// and which LNS beats on energy (docs/design/upstream-comparison.md); where redplan proves the mission infeasible, every upstream plan must be rejected
 // by the verifier (a valid plan would contradict the proof). The full table with 20 s solves is
 // benchmarks/upstream_comparison.sh.
 #include <doctest/doctest.h>
@@ -98,10 +98,12 @@ TEST_CASE("upstream comparison: redplan's verified cost is at most every stored 
                        quoted(rplan));
     const std::string status = nlohmann::json::parse(s.out).at("status").get<std::string>();
     CAPTURE(status);
-    const bool infeasible = status == "infeasible";
+    // Without a plan (exhausted, with or without the model's restrictions) an upstream plan must
+    // not be valid either: upstream keeps one leg per slot too.
+    const bool infeasible = status == "infeasible" || status == "infeasible-under-restriction";
     double rcost = 0.0;
     if (!infeasible) {
-      REQUIRE(s.code == 0);
+      REQUIRE((s.code == 0 || s.code == 8));
       Run v = runRedplan("verify -q --upstream-compatible " + quoted(mission) + " " + quoted(rplan));
       REQUIRE(v.code == 0);
       rcost = scoreOf(mission, rplan);

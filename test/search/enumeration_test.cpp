@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Issue 5: on generated tiny missions (fixed seeds) the optimum search::solve proves equals the
 // optimum of an exhaustive enumeration that shares no code with the Gecode model
-// (exhaustive_enumerator.hpp), under the restriction the solver documents (docs/model.md).
+// (exhaustive_enumerator.hpp), under the restriction the solver documents (docs/design/model.md).
 // Issue 6: the same optimum with every transport flow check (model.flow-check off, leaves, lp).
 #include <doctest/doctest.h>
 
@@ -75,11 +75,12 @@ TEST_CASE("enumeration: the proved optimum equals the exhaustive optimum on gene
                (solved.best ? std::to_string(solved.best->cost.cost) : std::string(search::toString(solved.status))) + "\n";
     if (!reference.optimum) {
       ++infeasible;
-      CHECK((solved.status == search::SolveStatus::Infeasible));
+      // The enumerator covers one leg per slot only: the solver must not claim more than that.
+      CHECK((solved.status == search::exhaustedStatus(false, solved.restrictions)));
       CHECK_FALSE(solved.best);
       for (const auto& [name, other] : others) {
         INFO("flow-check ", std::string(name));
-        CHECK((other.status == search::SolveStatus::Infeasible));
+        CHECK((other.status == search::exhaustedStatus(false, other.restrictions)));
       }
       continue;
     }
@@ -87,7 +88,7 @@ TEST_CASE("enumeration: the proved optimum equals the exhaustive optimum on gene
     // The enumerator's own plan is valid and scored as it says.
     REQUIRE(reference.best);
     CHECK(cp::verifyPlan(mission, *reference.best, reference.best->options).valid());
-    REQUIRE((solved.status == search::SolveStatus::Optimal));
+    REQUIRE((solved.status == search::exhaustedStatus(true, solved.restrictions)));
     REQUIRE(solved.best);
     CHECK((solved.best->options.legPolicy == cp::LegPolicy::OnePerTimepointSlot));
     const auto report = cp::verifyPlan(mission, *solved.best, solved.best->options);
@@ -97,7 +98,7 @@ TEST_CASE("enumeration: the proved optimum equals the exhaustive optimum on gene
     CHECK(std::abs(solved.best->cost.cost - *reference.optimum) <= 1e-4);
     for (const auto& [name, other] : others) {
       INFO("flow-check ", std::string(name));
-      REQUIRE((other.status == search::SolveStatus::Optimal));
+      REQUIRE((other.status == search::exhaustedStatus(true, other.restrictions)));
       REQUIRE(other.best);
       const auto otherReport = cp::verifyPlan(mission, *other.best, other.best->options);
       INFO(violations(otherReport));

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// search::solve on the bundled tiny missions with every strategy: solvable ones end Optimal with a
-// plan the independent verifier accepts (and every improving plan on the way is valid too),
-// infeasible ones are proved Infeasible; a run repeats from its seed; ψ_m = 1 never lowers safety.
+// search::solve on the bundled tiny missions with every strategy: solvable ones end with an
+// exhausted search and a plan the independent verifier accepts (and every improving plan on the
+// way is valid too), infeasible ones end without a plan; both report the restrictions they worked
+// under and say optimal / infeasible only without one; a run repeats from its seed; ψ_m = 1 never
+// lowers safety.
 #include <doctest/doctest.h>
-
-#include <limits>
 
 #include <utility>
 
@@ -67,23 +67,31 @@ PlannerOptions optionsFor(Strategy s) {
 
 const Strategy kStrategies[] = {Strategy::Bab, Strategy::RbsLuby, Strategy::RbsGeometric, Strategy::Lns};
 
-/// How far the model's integer cost may lie from the exact cost (docs/model.md "Cost resolution").
+/// How far the model's integer cost may lie from the exact cost (docs/design/model.md "Cost resolution").
 constexpr double kCostResolutionSlack = 2e-4;
 
-/// The optimum BAB proves for `mission`, or +infinity when it proves nothing within 30 s (the
-/// paper mission: then the comparison with the root bound is vacuous, the plan's cost check stays).
+/// The optimum BAB proves for `mission` (exhaustive search; under the layered model's named
+/// restrictions, which the root bound also assumes). Fails the test if BAB proves nothing.
 double provedOptimum(const std::shared_ptr<const cp::Mission>& mission) {
   PlannerOptions o = optionsFor(Strategy::Bab);
   o.search.timeLimitSeconds = 0;
   o.search.nodeLimit = 200000;
   auto r = solve(mission, o);
-  return r.status == SolveStatus::Optimal && r.best ? r.best->cost.cost : std::numeric_limits<double>::infinity();
+  REQUIRE(r.best);
+  REQUIRE((r.status == SolveStatus::Optimal || r.status == SolveStatus::OptimalUnderRestriction));
+  return r.best->cost.cost;
 }
 
 }  // namespace
 
 TEST_SUITE("search") {
-TEST_CASE("solve: solvable tiny missions end optimal with verified plans under every strategy") {
+bool names(const SolveResult& r, const std::string& id) {
+  for (const auto& x : r.restrictions)
+    if (x.id == id) return true;
+  return false;
+}
+
+TEST_CASE("solve: solvable tiny missions end optimal under the named leg restriction, verified, under every strategy") {
   for (std::string file : {"one-rover-one-payload.xml", "two-sites-two-payloads.xml", "two-rovers-image.xml"}) {
     auto mission = loadTiny(file);
     std::optional<double> optimum;
@@ -94,8 +102,13 @@ TEST_CASE("solve: solvable tiny missions end optimal with verified plans under e
       auto r = solve(mission, optionsFor(st), &obs);
       INFO(r.diagnostics.format());
       REQUIRE(r.best);
-      CHECK((r.status == SolveStatus::Optimal));
-      CHECK((r.best->status == cp::PlanStatus::Optimal));
+      // Agents move in these missions: one leg per gap is not proved w.l.o.g., so no `optimal`.
+      CHECK(names(r, "one-leg-per-gap"));
+      CHECK((r.status == SolveStatus::OptimalUnderRestriction));
+      CHECK((r.best->status == cp::PlanStatus::OptimalUnderRestriction));
+      CHECK(r.best->restrictions.size() == r.restrictions.size());
+      REQUIRE(r.best->caps);
+      CHECK(r.best->caps->psiMobile == 0);
       auto report = cp::verifyPlan(*mission, *r.best, r.best->options);
       INFO(violations(report));
       CHECK(report.valid());
@@ -106,7 +119,7 @@ TEST_CASE("solve: solvable tiny missions end optimal with verified plans under e
       CHECK(*r.bound == doctest::Approx(r.best->cost.cost));
       CHECK(r.gap.value_or(1) == doctest::Approx(0.0));
       // The root bound (before any branching) is a lower bound of the proved optimum, up to the
-      // integer cost's resolution (docs/model.md "Cost resolution": SAF floored to 1e-5, x 10).
+      // integer cost's resolution (docs/design/model.md "Cost resolution": SAF floored to 1e-5, x 10).
       CHECK(r.stats.rootBound <= r.best->cost.cost + kCostResolutionSlack);
       // All complete strategies agree on the optimum.
       if (!optimum) optimum = r.best->cost.cost;
@@ -115,16 +128,28 @@ TEST_CASE("solve: solvable tiny missions end optimal with verified plans under e
   }
 }
 
-TEST_CASE("solve: infeasible tiny missions are proved infeasible") {
-  for (std::string file : {"carriers-too-few.xml", "no-carrier.xml", "infeasible-in-time.xml"}) {
+TEST_CASE("solve: infeasible tiny missions say infeasible only where the model is exact") {
+  // no-carrier: nothing is mobile, so no plan has a leg (stationary lemma): exact. The others
+  // need moves, and the layered model's one leg per gap is a named restriction there.
+  for (auto [file, exact] : {std::pair{std::string("carriers-too-few.xml"), false}, std::pair{std::string("no-carrier.xml"), true},
+                             std::pair{std::string("infeasible-in-time.xml"), false}}) {
     auto mission = loadTiny(file);
     for (Strategy st : kStrategies) {
       INFO(file, " ", std::string(toString(st)));
       auto r = solve(mission, optionsFor(st));
       CHECK_FALSE(r.best);
-      CHECK((r.status == SolveStatus::Infeasible));
+      CHECK(r.restrictions.empty() == exact);
+      CHECK((r.status == (exact ? SolveStatus::Infeasible : SolveStatus::InfeasibleUnderRestriction)));
     }
   }
+}
+
+TEST_CASE("solve: the ferry mission is never called infeasible (two trips in one gap are outside the model)") {
+  auto mission = loadTiny("ferry-three-basecamps.xml");
+  auto r = solve(mission, optionsFor(Strategy::Bab));
+  CHECK(names(r, "one-leg-per-gap"));
+  CHECK((r.status != SolveStatus::Infeasible));
+  CHECK((r.status != SolveStatus::Optimal));
 }
 
 TEST_CASE("solve: DFS and a short limit give verified plans reported as feasible") {
@@ -146,10 +171,11 @@ TEST_CASE("solve: DFS and a short limit give verified plans reported as feasible
     CHECK((r.best->status == cp::PlanStatus::Feasible));
     CHECK(cp::verifyPlan(*mission, *r.best, r.best->options).valid());
     CHECK(obs.invalid == 0);
-    // (bound <= cost and gap >= 0 hold by construction here: solve reports min(root bound, cost).)
-    // The root bound is a lower bound of every plan, the proved optimum included.
+    // (r.bound <= cost and gap >= 0 hold by construction: solve reports min(root bound, cost).)
+    // The root bound is a lower bound of every plan, the proved optimum included; the paper
+    // mission's optimum is not proved within minutes, so there only the plan's cost is compared.
     CHECK(r.stats.rootBound <= r.best->cost.cost + kCostResolutionSlack);
-    CHECK(r.stats.rootBound <= provedOptimum(mission) + kCostResolutionSlack);
+    if (st == Strategy::Dfs) CHECK(r.stats.rootBound <= provedOptimum(mission) + kCostResolutionSlack);
   }
 }
 
@@ -186,7 +212,7 @@ TEST_CASE("solve: psi-mobile 1 and 2 reach safety at least as high as psi-mobile
     o.model.psiMobile = psi;
     auto r = solve(mission, o);
     REQUIRE(r.best);
-    CHECK((r.status == SolveStatus::Optimal));
+    CHECK((r.status == exhaustedStatus(true, r.restrictions)));
     if (psi == 0) saf0 = r.best->cost.saf;
     CHECK(r.best->cost.saf >= saf0 - 1e-9);
   }

@@ -61,7 +61,8 @@ TEST_SUITE("cp/mission") {
 
   TEST_CASE("writer: read -> write -> read is the identity on every corpus mission that loads") {
     REDPLAN_SKIP_WITHOUT_CORPUS();
-    CHECK(checkRoundTrips(missionFiles(test::kCorpusDir / "templ")) >= 40);
+    // 39 since the four VRP benchmarks without a vehicle velocity are rejected (docs/semantics-notes.md C2).
+    CHECK(checkRoundTrips(missionFiles(test::kCorpusDir / "templ")) >= 39);
   }
 
   TEST_CASE("reader: legacy missions are normalised with a warning for each tolerance") {
