@@ -29,8 +29,9 @@ struct Layout {
 std::vector<std::pair<int, int>> domainsOf(const Layout& lay, bool startsFixed) {
   const auto& d = lay.data;
   std::vector<std::pair<int, int>> dom;
+  // With fixed starts every mobile agent starts at location 0.
   for (int m = 0; m < d.mobileCount(); ++m)
-    for (int k = 0; k < d.layers; ++k) dom.emplace_back(k == 0 && startsFixed ? 0 : 0, k == 0 && startsFixed ? 0 : d.locations - 1);
+    for (int k = 0; k < d.layers; ++k) dom.emplace_back(0, k == 0 && startsFixed ? 0 : d.locations - 1);
   for (int i = 0; i < d.immobileCount(); ++i)
     for (int k = 0; k < d.layers; ++k)
       dom.emplace_back(k == 0 && startsFixed ? d.immobileStart[static_cast<std::size_t>(i)] : 0,

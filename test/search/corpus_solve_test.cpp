@@ -13,6 +13,7 @@
 #include "cp/plan/verifier.hpp"
 #include "search/solve.hpp"
 #include "test/corpus.hpp"
+#include "test/violations.hpp"
 #include "test_paths.hpp"
 
 using namespace redplan;
@@ -53,9 +54,7 @@ TEST_CASE("solve corpus: solvable missions give verified plans, infeasible ones 
     REQUIRE(r.best);
     CHECK((r.status == search::exhaustedStatus(true, r.restrictions) || r.status == search::SolveStatus::Feasible));
     auto report = cp::verifyPlan(*loaded.mission, *r.best, r.best->options);
-    std::string all;
-    for (const auto& v : report.violations) all += std::string(cp::toString(v.kind)) + ": " + v.message + "\n";
-    INFO(all);
+    INFO(test::violationText(report));
     CHECK(report.valid());
     // The root bound against the plan's cost: the proved optimum where the run proves it (r.bound
     // itself is min(root bound, cost) by construction and could not fail this).

@@ -16,6 +16,7 @@
 #include "cp/plan/verifier.hpp"
 #include "search/solve.hpp"
 #include "test/corpus.hpp"
+#include "test/violations.hpp"
 #include "test_paths.hpp"
 
 using namespace redplan;
@@ -51,9 +52,7 @@ void checkMission(const std::filesystem::path& file, bool solvable) {
     }
     REQUIRE(r.best);
     const auto report = cp::verifyPlan(*mission, *r.best, r.best->options);
-    std::string all;
-    for (const auto& v : report.violations) all += std::string(cp::toString(v.kind)) + ": " + v.message + "\n";
-    INFO(all);
+    INFO(test::violationText(report));
     CHECK(report.valid());
   }
 }

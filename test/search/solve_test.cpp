@@ -15,6 +15,7 @@
 #include "cp/plan/verifier.hpp"
 #include "search/solve.hpp"
 #include "test_paths.hpp"
+#include "test/violations.hpp"
 
 using namespace redplan;
 using namespace redplan::search;
@@ -33,12 +34,6 @@ std::shared_ptr<const cp::Mission> loadBundled(const std::string& relative) {
 
 std::shared_ptr<const cp::Mission> loadTiny(const std::string& file) { return loadBundled("tiny/" + file); }
 
-std::string violations(const cp::VerificationReport& r) {
-  std::string all;
-  for (const auto& v : r.violations) all += std::string(cp::toString(v.kind)) + ": " + v.message + "\n";
-  return all;
-}
-
 /// Verifies every plan it receives.
 struct VerifyingObserver : SolutionObserver {
   const cp::Mission* mission = nullptr;
@@ -50,7 +45,7 @@ struct VerifyingObserver : SolutionObserver {
     auto report = cp::verifyPlan(*mission, plan, plan.options);
     if (!report.valid()) {
       ++invalid;
-      MESSAGE(violations(report));
+      MESSAGE(test::violationText(report));
     }
   }
 };
@@ -110,7 +105,7 @@ TEST_CASE("solve: solvable tiny missions end optimal under the named leg restric
       REQUIRE(r.best->caps);
       CHECK(r.best->caps->psiMobile == 0);
       auto report = cp::verifyPlan(*mission, *r.best, r.best->options);
-      INFO(violations(report));
+      INFO(test::violationText(report));
       CHECK(report.valid());
       CHECK(obs.invalid == 0);
       CHECK(obs.plans >= 1);

@@ -62,7 +62,7 @@ void checkRestOfPlan(const cp::Mission& mission, const cp::Plan& plan, bool exac
     for (const auto& a : mission.agents()) available += a.available() ? 1 : 0;
     CHECK(rem.agentOrigin.size() == available);
     const auto report = cp::verifyPlan(*rem.mission, rem.rest, rem.rest.options);
-    INFO(test::describeViolations(report));
+    INFO(test::violationText(report));
     if (exact) {
       CHECK(report.valid());
     } else {

@@ -11,6 +11,7 @@
 #include "cp/plan/plan_json.hpp"
 #include "cp/plan/verifier.hpp"
 #include "test_paths.hpp"
+#include "test/violations.hpp"
 
 namespace redplan::test {
 
@@ -31,18 +32,9 @@ inline cp::Plan loadVerifiedPlan(const cp::Mission& mission, const std::filesyst
   INFO(diags.format());
   REQUIRE(plan);
   const auto report = cp::verifyPlan(mission, *plan, plan->options);
-  std::string all;
-  for (const auto& v : report.violations) all += v.message + "\n";
-  INFO(all);
+  INFO(violationText(report));
   REQUIRE(report.valid());
   return *plan;
-}
-
-/// Every violation as "kind: message" lines.
-inline std::string describeViolations(const cp::VerificationReport& r) {
-  std::string all;
-  for (const auto& v : r.violations) all += std::string(cp::toString(v.kind)) + ": " + v.message + "\n";
-  return all;
 }
 
 }  // namespace redplan::test

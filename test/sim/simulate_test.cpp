@@ -93,7 +93,7 @@ TEST_CASE("formula semantics agrees with the predictions: corpus 3_test-immobile
   const auto result = search::solve(mission, po);
   REQUIRE(result.best);
   const auto report = cp::verifyPlan(*mission, *result.best, result.best->options);
-  INFO(test::describeViolations(report));
+  INFO(test::violationText(report));
   REQUIRE(report.valid());
   const auto rep = simulate(mission, *result.best, options(Semantics::Formula, 6000, 2, 2));
   REQUIRE(!rep.requirements.empty());

@@ -15,6 +15,7 @@
 #include "cp/plan/plan_json.hpp"
 #include "cp/plan/verifier.hpp"
 #include "orgmodel/loader.hpp"
+#include "test/violations.hpp"
 
 using namespace redplan;
 using namespace redplan::cp;
@@ -39,12 +40,6 @@ GeneratorOptions sized(int n, int p, int l, int r, std::uint32_t seed) {
   o.requirements = r;
   o.seed = seed;
   return o;
-}
-
-std::string violations(const VerificationReport& report) {
-  std::string out;
-  for (const auto& v : report.violations) out += v.message + "\n";
-  return out;
 }
 
 }  // namespace
@@ -78,7 +73,7 @@ TEST_CASE("generator: the witness verifies on the written mission over sizes, se
       const auto plan = planFromJson(planToJson(g.generated->witness), "witness.json", d);
       REQUIRE(plan);
       const auto report = verifyPlan(*back.mission, *plan, plan->options);
-      INFO(violations(report));
+      INFO(test::violationText(report));
       CHECK(report.valid());
       CHECK(report.score.sat == doctest::Approx(1.0));
       CHECK(report.score.cost == doctest::Approx(plan->cost.cost));

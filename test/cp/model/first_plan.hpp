@@ -15,6 +15,7 @@
 #include "cp/mission/mission_reader.hpp"
 #include "cp/model/mission_model.hpp"
 #include "cp/plan/verifier.hpp"
+#include "test/violations.hpp"
 
 namespace redplan::test {
 
@@ -47,13 +48,6 @@ inline FirstPlan firstPlan(const std::filesystem::path& file, unsigned ms) {
   out.stopped = engine.stopped();
   if (s) out.plan = cp::extractPlan(*s);
   return out;
-}
-
-/// One line per violation, "kind: message".
-inline std::string violationText(const cp::VerificationReport& report) {
-  std::string all;
-  for (const auto& v : report.violations) all += std::string(toString(v.kind)) + ": " + v.message + "\n";
-  return all;
 }
 
 }  // namespace redplan::test

@@ -10,6 +10,7 @@
 #include "cp/mission/mission_reader.hpp"
 #include "cp/model/mission_model.hpp"
 #include "cp/plan/verifier.hpp"
+#include "test/violations.hpp"
 #include "test_paths.hpp"
 
 using namespace redplan;
@@ -59,10 +60,7 @@ Outcome solve(const std::string& file, ModelOptions options = {}, double seconds
 void requireVerified(const Outcome& o) {
   REQUIRE(o.plan);
   const auto report = verifyPlan(*o.mission, *o.plan, o.plan->options);
-  for (const auto& v : report.violations) INFO(toString(v.kind) << ": " << v.message);
-  std::string all;
-  for (const auto& v : report.violations) all += std::string(toString(v.kind)) + ": " + v.message + "\n";
-  INFO(all);
+  INFO(test::violationText(report));
   CHECK(report.valid());
   // The model's integer cost agrees with the verifier's recomputation up to its resolution.
   CHECK(report.score.cost == doctest::Approx(o.plan->cost.cost).epsilon(1e-6));

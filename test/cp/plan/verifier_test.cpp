@@ -12,6 +12,7 @@
 #include "cp/plan/plan_loading.hpp"
 #include "cp/plan/scoring.hpp"
 #include "cp/plan/verifier.hpp"
+#include "test/violations.hpp"
 #include "orgmodel/vocabulary.hpp"
 #include "test_paths.hpp"
 
@@ -49,15 +50,9 @@ std::shared_ptr<const Mission> editedMission(const std::string& name, const std:
   return r.mission;
 }
 
-std::string kinds(const VerificationReport& r) {
-  std::string out;
-  for (const auto& v : r.violations) out += std::string(toString(v.kind)) + ": " + v.message + "\n";
-  return out;
-}
-
 /// All violations are of `kind` and there is at least one.
 void expectOnly(const VerificationReport& r, ViolationKind kind) {
-  INFO(kinds(r));
+  INFO(test::violationText(r));
   CHECK(r.count(kind) >= 1);
   CHECK(r.count(kind) == r.violations.size());
 }
@@ -97,7 +92,7 @@ TEST_SUITE("cp/plan") {
       const Plan plan = loadTinyPlan(name);
       const auto mission = loadTiny(name, plan.options);
       const auto report = verifyPlan(*mission, plan, plan.options);
-      INFO(kinds(report));
+      INFO(test::violationText(report));
       CHECK(report.valid());
       ++seen;
     }
@@ -239,7 +234,7 @@ TEST_SUITE("cp/plan") {
     Plan plan = loadTinyPlan("two-rovers-image");
     stay(plan, "SherpaTT#0", 0).location = "siteB";
     const auto r = verifyPlan(*mission, plan, plan.options);
-    INFO(kinds(r));
+    INFO(test::violationText(r));
     CHECK(r.count(ViolationKind::RouteStart) == 1);
     // the start stay is also where requirement 0 needs the agent, and the leg leaves from depot:
     CHECK(r.count(ViolationKind::RouteStart) + r.count(ViolationKind::Presence) + r.count(ViolationKind::LegMismatch) ==
@@ -272,7 +267,7 @@ TEST_SUITE("cp/plan") {
       Plan relay = loadTinyPlan("relay-three-sites");
       req(relay, 0).agents.push_back("Payload#3");
       const auto r = verifyPlan(*bigger, relay, relay.options);
-      INFO(kinds(r));
+      INFO(test::violationText(r));
       CHECK(r.valid());
     }
     SUBCASE("an agent without a route is not where a non-start requirement needs it") {
@@ -295,7 +290,7 @@ TEST_SUITE("cp/plan") {
     SUBCASE("assigned without a route") {
       req(plan, 3).agents.push_back("SherpaTT#2");
       const auto r = verifyPlan(*mission, plan, plan.options);
-      INFO(kinds(r));
+      INFO(test::violationText(r));
       CHECK(r.count(ViolationKind::UnavailableAgent) == 1);
       // it has no start location either, so it is nowhere: presence fails too, nothing else
       CHECK(r.count(ViolationKind::UnavailableAgent) + r.count(ViolationKind::Presence) == r.violations.size());
@@ -394,7 +389,7 @@ TEST_SUITE("cp/plan") {
     plan.agents.pop_back();                // ...if the third one stays at the depot
     plan.requirements.front().agents.pop_back();
     auto r2 = verifyPlan(*mission, plan, plan.options);
-    INFO(kinds(r2));
+    INFO(test::violationText(r2));
     CHECK(r2.count(ViolationKind::ClassLimit) == 0);
   }
 
@@ -419,7 +414,7 @@ TEST_SUITE("cp/plan") {
     }
     plan.legs = {{"depot", "siteB", 1400, 3900, {"CoyoteIII#0"}, {"CoyoteIII#1"}}};
     const auto r = verifyPlan(*mission, plan, plan.options);
-    INFO(kinds(r));
+    INFO(test::violationText(r));
     CHECK(r.count(ViolationKind::Connectivity) == 1);
     CHECK(r.count(ViolationKind::Connectivity) + r.count(ViolationKind::ClassLimit) == r.violations.size());
   }
@@ -454,10 +449,10 @@ TEST_SUITE("cp/plan") {
     }
     plan.legs = {{"depot", "site", 10000, 12000, {"SherpaTT#0"}, {"Payload#0", "Payload#1", "Payload#2"}}};
     const auto withChains = verifyPlan(*chaining, plan, plan.options);
-    INFO(kinds(withChains));
+    INFO(test::violationText(withChains));
     CHECK(withChains.count(ViolationKind::Connectivity) == 0);
     const auto withoutChains = verifyPlan(*r.mission, plan, plan.options);
-    INFO(kinds(withoutChains));
+    INFO(test::violationText(withoutChains));
     CHECK(withoutChains.count(ViolationKind::Connectivity) == 1);
   }
 
