@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "search/planner_options.hpp"
+#include "test/corpus.hpp"
 #include "test/redplan_process.hpp"
 #include "test_paths.hpp"
 
@@ -62,10 +63,7 @@ TEST_CASE("qxcfg: upstream <qxcfg> configuration files load (with the ignored ke
 }
 
 TEST_CASE("qxcfg: upstream <qxcfg> configuration files load (with the ignored keys listed once) - corpus reference runs") {
-  if (!redplan::test::corpusAvailable()) {
-    MESSAGE("SKIPPED: corpus not found at " << redplan::test::kCorpusDir);
-    return;
-  }
+  REDPLAN_SKIP_WITHOUT_CORPUS();
   const fs::path runs = redplan::test::kCorpusDir / "templ/test/data/solution_simulation/sample_mission";
   int loaded = 0;
   for (const auto& run : fs::directory_iterator(runs)) {

@@ -18,6 +18,7 @@
 #include "cp/plan/plan_loading.hpp"
 #include "cp/plan/verifier.hpp"
 #include "test/cp/plan/tiny_plans.hpp"
+#include "test/violations.hpp"
 #include "test_paths.hpp"
 
 using namespace redplan;
@@ -74,12 +75,6 @@ Plan withLegSeconds(Plan p, double seconds) {
   return p;
 }
 
-std::string kinds(const VerificationReport& r) {
-  std::string out;
-  for (const auto& v : r.violations) out += std::string(toString(v.kind)) + ": " + v.message + "\n";
-  return out;
-}
-
 }  // namespace
 
 TEST_SUITE("cp/plan") {
@@ -93,7 +88,7 @@ TEST_CASE("verifier: a leg whose travel time exceeds any horizon the mission all
   for (double seconds : {2000.0, modelHorizon}) {
     CAPTURE(seconds);
     const auto r = verifyPlan(*free, withLegSeconds(tinyPlan(), seconds), options);
-    INFO(kinds(r));
+    INFO(redplan::test::violationText(r));
     CHECK(r.count(ViolationKind::TravelTime) == 1);
     CHECK(r.violations.size() == 1);
     CHECK(r.violations.front().message.find("at least 1e+10 s needed at 1e-07 m/s (SherpaTT#0)") != std::string::npos);
@@ -101,7 +96,7 @@ TEST_CASE("verifier: a leg whose travel time exceeds any horizon the mission all
   // The leg taking its full 1e10 s breaks no rule of this mission.
   {
     const auto r = verifyPlan(*free, withLegSeconds(tinyPlan(), need), options);
-    INFO(kinds(r));
+    INFO(redplan::test::violationText(r));
     CHECK(r.valid());
   }
   // A mission that allows at most one day from t0 to t3 has no horizon for that leg: the short
@@ -110,7 +105,7 @@ TEST_CASE("verifier: a leg whose travel time exceeds any horizon the mission all
   for (double seconds : {2000.0, modelHorizon, need}) {
     CAPTURE(seconds);
     const auto r = verifyPlan(*bounded, withLegSeconds(tinyPlan(), seconds), options);
-    INFO(kinds(r));
+    INFO(redplan::test::violationText(r));
     CHECK_FALSE(r.valid());
     CHECK(r.count(ViolationKind::TravelTime) + r.count(ViolationKind::DurationBound) >= 1);
     if (seconds == need) CHECK(r.count(ViolationKind::DurationBound) == 1);
