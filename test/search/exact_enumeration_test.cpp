@@ -203,4 +203,25 @@ TEST_CASE("exact enumeration: the issue's bundled missions (ferry, renumbered pa
   MESSAGE("bundled missions: ", tally.exact, " matched exactly, ", tally.restricted, " optimal-under-restriction, ",
           tally.restrictedInfeasible, " infeasible-under-restriction\n", tally.lines);
 }
+
+TEST_CASE("exact enumeration: a reconfiguration may run while its agents still serve a requirement") {
+  // One SherpaTT and one Payload at the depot on [t0,t1] for at least 1800 s; the Payload is
+  // needed 1 km away on [t2,t3]. Coupling (rho = 2 x 600 + 2 x 100 = 1400 s) counts from the last
+  // arrival (time 0, semantics §3.4 and the verifier), so the pair leaves at tau(t1) = 1800 s,
+  // not at tau(t1) + rho: t2 = 1800 + 2000 s. A model departing at tau_k + rho misses this plan.
+  std::string xml = test::tinyMissionHead("rho-during-start", 1, 0, 1);
+  xml += "  <constants>\n    <location><id>depot</id><x>0</x><y>0</y><z>0</z></location>\n"
+         "    <location><id>site</id><x>1000</x><y>0</y><z>0</z></location>\n  </constants>\n  <requirements>\n";
+  xml += test::tinyRequirement(0, "depot", "t0", "t1", {{"SherpaTT", 1}, {"Payload", 1}});
+  xml += test::tinyRequirement(1, "site", "t2", "t3", {{"Payload", 1}});
+  xml += "  </requirements>\n  <constraints>\n    <temporal-constraints>\n      <lessThan lval=\"t1\" rval=\"t2\"/>\n"
+         "      <duration min=\"1800\"><from>t0</from><to>t1</to></duration>\n    </temporal-constraints>\n  </constraints>\n</mission>\n";
+  Tally tally;
+  const auto exact = compare(xml, "rho-during-start", tally);
+  REQUIRE(exact.best);
+  REQUIRE(exact.best->legs.size() == 1);
+  CHECK(exact.best->legs[0].departure == doctest::Approx(1800));
+  CHECK(exact.best->timeOf("t2").value_or(0) == doctest::Approx(3800));
+  MESSAGE(tally.lines);
+}
 }
