@@ -17,6 +17,7 @@
 #include "orgmodel/reliability.hpp"
 #include "search/solve.hpp"
 #include "sim/monte_carlo.hpp"
+#include "test/corpus.hpp"
 #include "test/redplan_process.hpp"
 #include "sim_test_support.hpp"
 
@@ -83,11 +84,8 @@ TEST_CASE("formula semantics agrees with the predictions: bundled sim-spread") {
 }
 
 TEST_CASE("formula semantics agrees with the predictions: corpus 3_test-immobile-10") {
+  REDPLAN_SKIP_WITHOUT_CORPUS();
   const auto file = test::kCorpusDir / "templ" / "test" / "data" / "scenarios" / "should_succeed" / "3_test-immobile-10.xml";
-  if (!std::filesystem::exists(file)) {
-    MESSAGE("SKIPPED: corpus mission " << file << " is absent");
-    return;
-  }
   const auto mission = test::loadMissionFile(file);
   search::PlannerOptions po;
   po.search.timeLimitSeconds = 5;
@@ -95,7 +93,7 @@ TEST_CASE("formula semantics agrees with the predictions: corpus 3_test-immobile
   const auto result = search::solve(mission, po);
   REQUIRE(result.best);
   const auto report = cp::verifyPlan(*mission, *result.best, result.best->options);
-  INFO(test::describeViolations(report));
+  INFO(test::violationText(report));
   REQUIRE(report.valid());
   const auto rep = simulate(mission, *result.best, options(Semantics::Formula, 6000, 2, 2));
   REQUIRE(!rep.requirements.empty());

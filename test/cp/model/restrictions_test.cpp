@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The restrictions of the layered model (cp/model/restrictions.hpp) on bundled missions: each is
-// named exactly where no lemma of docs/model.md ("Exactness") removes it.
+// named exactly where no lemma of docs/design/model.md ("Exactness") removes it.
 #include <doctest/doctest.h>
 
 #include <string>
