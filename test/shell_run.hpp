@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Running a shell command from a test: its stdout and exit code. (Several CLI tests still carry
-// their own copy of this; new ones include this header.)
+// Running a shell command from a test: its stdout and exit code. Tests that run the redplan
+// executable use test/redplan_process.hpp, which builds on this.
 #pragma once
 
 #include <doctest/doctest.h>

@@ -24,6 +24,7 @@
 #include <thread>
 #include <vector>
 
+#include "test/redplan_process.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -48,15 +49,8 @@ struct Run {
 
 /// `redplan <args>`, stdout discarded, stderr captured.
 Run runRedplan(const std::string& args) {
-  const fs::path errFile = scratch("stderr.txt");
-  const int status = std::system((kRedplanExe.string() + " " + args + " >/dev/null 2>" + errFile.string()).c_str());
-  Run r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(errFile);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  r.err = ss.str();
-  return r;
+  const auto r = redplan::test::runRedplan(args);
+  return Run{r.code, r.err};
 }
 
 void write(const fs::path& p, const std::string& text) {
@@ -202,14 +196,7 @@ TEST_CASE("bench cli: --resume after a killed campaign runs only the missing run
   const std::size_t total = tinyMissionCount() * 2;
   const fs::path dir = scratch("resume");
   const std::string out = dir.string();
-  const pid_t pid = fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    const int devnull = ::open("/dev/null", O_WRONLY);
-    dup2(devnull, 2);
-    execl(kRedplanExe.c_str(), "redplan", "bench", campaign.c_str(), "-o", out.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const auto started = redplan::test::startRedplan("bench " + campaign.string() + " -o " + out);
   // Kill it (SIGKILL: no clean-up) once a few runs are recorded.
   std::size_t before = 0;
   for (int i = 0; i < 1200 && before < 3; ++i) {
@@ -219,9 +206,8 @@ TEST_CASE("bench cli: --resume after a killed campaign runs only the missing run
     std::string line;
     while (std::getline(in, line)) ++before;
   }
-  kill(pid, SIGKILL);
-  int status = 0;
-  waitpid(pid, &status, 0);
+  kill(started.pid, SIGKILL);
+  (void)redplan::test::finish(started);
   const auto partial = records(dir);  // a torn last line would throw here: lines are written whole
   REQUIRE(partial.size() >= 3);
   REQUIRE(partial.size() < total);

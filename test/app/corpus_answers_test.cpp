@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "test/corpus.hpp"
+#include "test/redplan_process.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -39,19 +40,8 @@ fs::path scratch(const std::string& name) {
 }
 
 Answer run(const std::string& args) {
-  const fs::path errFile = scratch("stderr.txt");
-  const std::string cmd = kRedplanExe.string() + " " + args + " >/dev/null 2>" + errFile.string();
-  const auto t0 = std::chrono::steady_clock::now();
-  const int status = std::system(cmd.c_str());
-  Answer a;
-  a.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  a.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(errFile);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  a.err = ss.str();
-  fs::remove(errFile);
-  return a;
+  const auto r = redplan::test::runRedplan(args);
+  return Answer{r.code, r.err, r.seconds};
 }
 
 /// Mission files: every .xml under the corpus that is not a planner configuration.

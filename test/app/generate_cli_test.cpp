@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "test/redplan_process.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -16,11 +17,7 @@ using redplan::test::kRedplanExe;
 
 namespace {
 
-int run(const std::string& args) {
-  const std::string cmd = kRedplanExe.string() + " " + args + " >/dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run(const std::string& args) { return redplan::test::runRedplan(args).code; }
 
 fs::path temp(const std::string& name) {
   fs::path p = fs::temp_directory_path() / ("redplan_generate_cli_" + std::to_string(getpid()) + "_" + name);

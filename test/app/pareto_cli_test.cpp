@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "test/redplan_process.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -32,15 +33,9 @@ fs::path scratch(const std::string& name) {
 }
 
 int runRedplan(const std::string& args, std::string* err = nullptr) {
-  const fs::path errFile = scratch("stderr.txt");
-  const int status = std::system((kRedplanExe.string() + " " + args + " >/dev/null 2>" + errFile.string()).c_str());
-  if (err != nullptr) {
-    std::ifstream in(errFile);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    *err = ss.str();
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const auto r = redplan::test::runRedplan(args);
+  if (err != nullptr) *err = r.err;
+  return r.code;
 }
 
 bool dominates(const json& a, const json& b) {

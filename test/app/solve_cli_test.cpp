@@ -14,37 +14,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "test/redplan_process.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
 using redplan::test::kMissionsDir;
-using redplan::test::kRedplanExe;
+using redplan::test::runRedplan;
+using Run = redplan::test::CliRun;
 
 namespace {
-
-struct Run {
-  int code = -1;
-  std::string out;
-};
-
-/// Where runRedplan puts stderr: per process, because ctest -j runs test cases in parallel.
-fs::path stderrPath() {
-  return fs::temp_directory_path() / ("redplan_solve_cli_stderr_" + std::to_string(getpid()) + ".txt");
-}
-
-/// Run `redplan <args>` with stdout captured (stderr to stderrPath()).
-Run runRedplan(const std::string& args) {
-  const fs::path err = stderrPath();
-  const std::string cmd = kRedplanExe.string() + " " + args + " 2>" + err.string();
-  Run r;
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p != nullptr);
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) r.out.append(buf, n);
-  int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 std::string tiny(const std::string& f) { return (kMissionsDir / "tiny" / f).string(); }
 
@@ -160,16 +138,12 @@ TEST_CASE("solve cli: a limit without a plan exits 3 with status unknown") {
 
 TEST_CASE("solve cli: a model above model.max-size is not posted: exit 3, status unknown, the estimate on stderr") {
   const fs::path plan = tempFile("max_size.json");
-  const fs::path err = stderrPath();
   // relay-three-sites: 5 agents x 7 layers = 35 positions + 4 x 5 assignments = 55 > 50
   Run r = runRedplan("solve " + tiny("relay-three-sites.xml") + " --model.max-size 50 --json --out " + plan.string());
   CHECK(r.code == 3);
   CHECK(nlohmann::json::parse(r.out)["status"] == "unknown");
   CHECK(readJson(plan)["status"] == "unknown");
-  std::ifstream in(err);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  CHECK(ss.str().find("model.max-size = 50") != std::string::npos);
+  CHECK(r.err.find("model.max-size = 50") != std::string::npos);
   // the same mission under the limit is solved
   Run ok = runRedplan("solve " + tiny("relay-three-sites.xml") + " --model.max-size 55 --time-limit 1 --json");
   CHECK(wrotePlan(ok.code));
@@ -195,11 +169,7 @@ TEST_CASE("solve cli: a mission without requirements has nothing to plan: exit 2
   Run r = runRedplan("solve " + mission.string() + " --out " + plan.string());
   CHECK(r.code == 2);
   CHECK_FALSE(fs::exists(plan));
-  const fs::path err = stderrPath();
-  std::ifstream in(err);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  CHECK(ss.str().find("error: the mission has no requirements: there is nothing to plan") != std::string::npos);
+  CHECK(r.err.find("error: the mission has no requirements: there is nothing to plan") != std::string::npos);
   fs::remove(mission);
 }
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <unistd.h>
 
-#include "test/shell_run.hpp"
+#include "test/redplan_process.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -42,11 +42,8 @@ std::string slurp(const fs::path& p) {
 
 /// `redplan <args>`: exit code, stdout and stderr.
 Run runRedplan(const std::string& args) {
-  const fs::path err = tempPath("stderr.txt");
-  const auto r = redplan::test::runShell(kRedplanExe.string() + " " + args + " 2>" + err.string());
-  Run out{r.code, r.out, slurp(err)};
-  fs::remove(err);
-  return out;
+  const auto r = redplan::test::runRedplan(args);
+  return Run{r.code, r.out, r.err};
 }
 
 fs::path writeTemp(const std::string& name, const std::string& text) {

@@ -4,48 +4,23 @@
 #include <doctest/doctest.h>
 
 #include <fmt/format.h>
-#include <sys/wait.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "test/redplan_process.hpp"
 #include "test_paths.hpp"
 
 namespace {
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
-
-Run run(const std::string& args) {
-  const auto errFile = std::filesystem::temp_directory_path() / fmt::format("redplan-check-test-{}", ::getpid());
-  const std::string cmd = fmt::format("'{}' {} 2> '{}'", redplan::test::kRedplanExe.string(), args, errFile.string());
-  Run r;
-  if (FILE* p = ::popen(cmd.c_str(), "r")) {
-    char buf[4096];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-    const int status = ::pclose(p);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-  std::ifstream in(errFile);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  r.err = ss.str();
-  std::filesystem::remove(errFile);
-  return r;
-}
-
 std::string mission(const std::string& rel) { return fmt::format("'{}'", (redplan::test::kMissionsDir / rel).string()); }
 }  // namespace
 
-TEST_SUITE("cp/temporal") {
+TEST_SUITE("app") {
   TEST_CASE("redplan check: the paper mission summary names its counts and exits 0") {
     REQUIRE(std::filesystem::exists(redplan::test::kRedplanExe));
-    const auto r = run(fmt::format("check {}", mission("paper/lunar-transterra.xml")));
+    const auto r = redplan::test::runRedplan(fmt::format("check {}", mission("paper/lunar-transterra.xml")));
     INFO(r.err);
     CHECK(r.code == 0);
     CHECK(r.out.find("agents: 29 (8 mobile, 21 immobile") != std::string::npos);
@@ -57,7 +32,7 @@ TEST_SUITE("cp/temporal") {
   }
 
   TEST_CASE("redplan check: --json and --distance-metric legacy-swapped-mercator") {
-    const auto r = run(fmt::format("check --json --distance-metric legacy-swapped-mercator {}", mission("paper/lunar-transterra.xml")));
+    const auto r = redplan::test::runRedplan(fmt::format("check --json --distance-metric legacy-swapped-mercator {}", mission("paper/lunar-transterra.xml")));
     REQUIRE(r.code == 0);
     const auto j = nlohmann::json::parse(r.out);
     CHECK(j["agents"]["total"] == 29);
@@ -69,12 +44,12 @@ TEST_SUITE("cp/temporal") {
   }
 
   TEST_CASE("redplan check: bad input exits 2 with positioned diagnostics and no output") {
-    const auto r = run(fmt::format("check {}", mission("invalid/unknown_location.xml")));
+    const auto r = redplan::test::runRedplan(fmt::format("check {}", mission("invalid/unknown_location.xml")));
     CHECK(r.code == 2);
     CHECK(r.out.empty());
     CHECK(r.err.find("unknown_location.xml:") != std::string::npos);
     CHECK(r.err.find(": error: requirement 1 refers to unknown location 'crater'") != std::string::npos);
-    const auto m = run(fmt::format("check --distance-metric nonsense {}", mission("tiny/one-rover-one-payload.xml")));
+    const auto m = redplan::test::runRedplan(fmt::format("check --distance-metric nonsense {}", mission("tiny/one-rover-one-payload.xml")));
     CHECK(m.code == 2);
     CHECK(m.out.empty());
   }

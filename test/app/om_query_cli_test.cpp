@@ -3,14 +3,12 @@
 // figures of issue 2, JSON keys, and bad input (exit code 2, one clear message, no output file).
 #include <doctest/doctest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 
 #include "orgmodel/toml_io.hpp"
 #include "test/corpus.hpp"
+#include "test/redplan_process.hpp"
 #include "test_paths.hpp"
 
 using namespace redplan;
@@ -19,19 +17,12 @@ namespace {
 
 struct Run {
   int code = -1;
-  std::string out;  // stdout and stderr
+  std::string out;  // stderr, then stdout
 };
 
 Run run(const std::string& args) {
-  const std::string cmd = "'" + test::kRedplanExe.string() + "' " + args + " 2>&1";
-  Run r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  REQUIRE(pipe);
-  std::array<char, 4096> buf{};
-  while (auto n = fread(buf.data(), 1, buf.size(), pipe)) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const auto r = test::runRedplan(args);
+  return Run{r.code, r.err + r.out};
 }
 
 std::string q(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
@@ -48,7 +39,7 @@ const std::filesystem::path kPaper = test::kMissionsDir / "orgmodels" / "paper-e
 
 }  // namespace
 
-TEST_SUITE("orgmodel") {
+TEST_SUITE("app") {
   TEST_CASE("om query cli: paper-example.toml reports 0.8125 and 0.8531") {
     const double r1 = reliabilityOf("om query " + q(kPaper) + " --agents SherpaTT:1 --functions LocationImageProvider --json");
     CHECK(r1 == doctest::Approx(0.8125).epsilon(5e-5));

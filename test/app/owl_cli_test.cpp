@@ -3,42 +3,29 @@
 // (malformed RDF, missing import) giving a positioned message and exit code 2.
 #include <doctest/doctest.h>
 
-#include <array>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <sys/wait.h>
 
 #include "orgmodel/vocabulary.hpp"
+#include "test/redplan_process.hpp"
 #include "test_paths.hpp"
 
 namespace {
 
 struct Run {
   int exitCode = -1;
-  std::string out;  // stdout and stderr (stderr redirected into it)
+  std::string out;  // stdout, after stderr if withStderr
 };
 
 Run run(const std::string& args, bool withStderr) {
-  const std::string cmd = "'" + redplan::test::kRedplanExe.string() + "' " + args + (withStderr ? " 2>&1" : " 2>/dev/null");
-  Run r;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  REQUIRE(pipe);
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe)) r.out += buf.data();
-  const int status = ::pclose(pipe);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  const auto r = redplan::test::runRedplan(args);
+  return Run{r.code, withStderr ? r.err + r.out : r.out};
 }
-
 }  // namespace
 
-TEST_SUITE("orgmodel") {
+TEST_SUITE("app") {
   TEST_CASE("owl cli: om show --json prints the inferred TransTerrA model") {
-    if (!std::filesystem::exists(redplan::test::kRedplanExe)) {
-      MESSAGE("SKIPPED: redplan executable not built at " << redplan::test::kRedplanExe);
-      return;
-    }
+    REQUIRE(std::filesystem::exists(redplan::test::kRedplanExe));  // a build dependency of every test binary
     const auto r = run("om show http://www.rock-robotics.org/2015/12/projects/TransTerrA --json --om-path '" +
                            (redplan::test::kMissionsDir / "orgmodels/owl").string() + "'",
                        false);
@@ -59,10 +46,7 @@ TEST_SUITE("orgmodel") {
   }
 
   TEST_CASE("owl cli: bad OWL input exits 2 with file:line: error") {
-    if (!std::filesystem::exists(redplan::test::kRedplanExe)) {
-      MESSAGE("SKIPPED: redplan executable not built at " << redplan::test::kRedplanExe);
-      return;
-    }
+    REQUIRE(std::filesystem::exists(redplan::test::kRedplanExe));  // a build dependency of every test binary
     const auto bad = (redplan::test::kMissionsDir / "invalid/orgmodel/malformed-rdf.owl").string();
     auto r = run("om show '" + bad + "'", true);
     CHECK(r.exitCode == 2);

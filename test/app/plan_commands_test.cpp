@@ -5,7 +5,6 @@
 
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -15,6 +14,7 @@
 #include "orgmodel/agent_properties.hpp"
 #include "orgmodel/vocabulary.hpp"
 #include "test/corpus.hpp"
+#include "test/redplan_process.hpp"
 #include "test_paths.hpp"
 
 using namespace redplan;
@@ -22,38 +22,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
-
-Run run(const std::string& args) {
-  const auto dir = fs::temp_directory_path();
-  // per process: ctest runs test cases of this file in parallel, each in its own process
-  const std::string tag = std::to_string(::getpid());
-  const auto out = dir / ("redplan-plan-cmd-" + tag + ".out"), err = dir / ("redplan-plan-cmd-" + tag + ".err");
-  const std::string cmd = test::kRedplanExe.string() + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  Run r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  auto slurp = [](const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
 std::string tiny(const std::string& f) { return (test::kMissionsDir / "tiny" / f).string(); }
 
 }  // namespace
 
-TEST_SUITE("cp/plan") {
+TEST_SUITE("app") {
   TEST_CASE("plan commands: verify exit codes and violation lines") {
-    auto ok = run("verify " + tiny("relay-three-sites.xml") + " " + tiny("relay-three-sites.plan.json"));
+    auto ok = test::runRedplan("verify " + tiny("relay-three-sites.xml") + " " + tiny("relay-three-sites.plan.json"));
     CHECK(ok.code == 0);
     // break the plan on disk: one payload fewer at siteA
     Diagnostics d;
@@ -62,33 +37,33 @@ TEST_SUITE("cp/plan") {
     plan->requirements[1].agents.pop_back();
     const auto broken = fs::temp_directory_path() / "redplan-broken.plan.json";
     REQUIRE(cp::writePlanFile(broken, *plan, d));
-    auto bad = run("verify -q " + tiny("relay-three-sites.xml") + " " + broken.string());
+    auto bad = test::runRedplan("verify -q " + tiny("relay-three-sites.xml") + " " + broken.string());
     CHECK(bad.code == 1);
     CHECK(bad.out == "requirement 1 at siteA [t2,t3]: 1 Payload assigned, at least 2 required\n");
     // bad input: malformed JSON is a positioned error and exit 2
     const auto junk = fs::temp_directory_path() / "redplan-junk.plan.json";
     std::ofstream(junk) << "{\n  \"status\": \n";
-    auto in = run("verify " + tiny("relay-three-sites.xml") + " " + junk.string());
+    auto in = test::runRedplan("verify " + tiny("relay-three-sites.xml") + " " + junk.string());
     CHECK(in.code == 2);
     CHECK(in.err.find(junk.string() + ":3:1: error:") != std::string::npos);
-    CHECK(run("verify " + tiny("relay-three-sites.xml") + " " + broken.string() + " --rho nonsense").code == 2);
+    CHECK(test::runRedplan("verify " + tiny("relay-three-sites.xml") + " " + broken.string() + " --rho nonsense").code == 2);
     fs::remove(broken);
     fs::remove(junk);
   }
 
   TEST_CASE("plan commands: analyse formats and import-templ writes nothing on bad input") {
     const std::string args = tiny("two-rovers-image.xml") + " " + tiny("two-rovers-image.plan.json");
-    auto json = run("analyse " + args + " --format json");
+    auto json = test::runRedplan("analyse " + args + " --format json");
     CHECK(json.code == 0);
     for (const char* key : {"\"efficacy\"", "\"safety\"", "\"energy_kwh\"", "\"cost\""}) CHECK(json.out.find(key) != std::string::npos);
-    auto md = run("analyse " + args + " --format markdown");
+    auto md = test::runRedplan("analyse " + args + " --format markdown");
     CHECK(md.out.find("| requirement |") != std::string::npos);
-    auto dot = run("analyse " + args + " --format dot");
+    auto dot = test::runRedplan("analyse " + args + " --format dot");
     CHECK(dot.out.find("digraph plan") != std::string::npos);
-    CHECK(run("analyse " + args + " --format pdf").code == 2);
+    CHECK(test::runRedplan("analyse " + args + " --format pdf").code == 2);
     const auto out = fs::temp_directory_path() / "redplan-never-written.json";
     fs::remove(out);
-    auto imp = run("import-templ " + tiny("two-rovers-image.xml") + " " + tiny("two-rovers-image.xml") + " -o " + out.string());
+    auto imp = test::runRedplan("import-templ " + tiny("two-rovers-image.xml") + " " + tiny("two-rovers-image.xml") + " -o " + out.string());
     CHECK(imp.code == 2);
     CHECK_FALSE(fs::exists(out));
   }

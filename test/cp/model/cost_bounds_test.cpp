@@ -16,10 +16,10 @@
 #include "cp/model/mission_model.hpp"
 #include "cp/model/model_instance.hpp"
 #include "cp/plan/verifier.hpp"
-#include "exhaustive_enumerator.hpp"
 #include "search/solve.hpp"
+#include "test/search/exhaustive_enumerator.hpp"
+#include "test/search/tiny_mission_generator.hpp"
 #include "test_paths.hpp"
-#include "tiny_mission_generator.hpp"
 
 using namespace redplan;
 
@@ -144,7 +144,7 @@ std::pair<int, int> sequencingAfterAssignment(const std::shared_ptr<const cp::Mo
 
 }  // namespace
 
-TEST_SUITE("search") {
+TEST_SUITE("cp/model") {
 TEST_CASE("cost bounds: arrival, start and power bounds hold on enumerated and solved plans of tiny missions") {
   int plans = 0, facts = 0, positive = 0;
   for (std::uint32_t seed = 1; seed <= 30; ++seed) {
