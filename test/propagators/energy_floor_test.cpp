@@ -8,6 +8,7 @@
 
 #include "propagator_check.hpp"
 #include "propagators/energy_bound.hpp"
+#include "spec_checkers.hpp"
 
 using namespace redplan::propagators;
 using redplan::test::CheckSpace;
@@ -23,7 +24,8 @@ TEST_SUITE("propagators") {
                     },
                     [&](const std::vector<int>& a) {
                       const double w = power[0] * a[0] + power[1] * a[1] + power[2] * a[2];
-                      return a[4] == scaledEnergy(scale, w, a[3]) && a[5] <= std::floor(w + 1e-9);
+                      return a[4] == redplan::test::spec::scaledEnergy(scale, power, {a[0], a[1], a[2]}, a[3]) &&
+                             a[5] <= std::floor(w + 1e-9);
                     });
   }
 

@@ -7,6 +7,7 @@
 #include <gecode/minimodel.hh>
 
 #include "propagator_check.hpp"
+#include "spec_checkers.hpp"
 #include "propagators/argument_error.hpp"
 #include "propagators/composition_support.hpp"
 #include "propagators/energy_bound.hpp"
@@ -19,6 +20,7 @@ using namespace redplan;
 using namespace redplan::propagators;
 using redplan::test::CheckSpace;
 using redplan::test::checkPropagator;
+namespace spec = redplan::test::spec;
 
 namespace {
 std::vector<LinearRow> sampleRows() {
@@ -39,6 +41,7 @@ std::vector<ReliabilityFactor> sampleFactors() {
   b.p = 0.1;
   return {a, b};
 }
+
 }  // namespace
 
 TEST_SUITE("propagators") {
@@ -46,7 +49,7 @@ TEST_SUITE("propagators") {
     const auto rows = sampleRows();
     checkPropagator({{0, 3}, {0, 3}, {0, 3}},
                     [&](CheckSpace& s) { compositionSupport(s, Gecode::IntVarArgs(s.x), rows); },
-                    [&](const std::vector<int>& a) { return satisfiesRows(rows, a); });
+                    [&](const std::vector<int>& a) { return spec::rowsHold(rows, a); });
   }
 
   TEST_CASE("composition support: bounds follow from one row") {
@@ -65,11 +68,15 @@ TEST_SUITE("propagators") {
   TEST_CASE("reliability bound: r is floor(K R) for counts and a time-dependent interval") {
     const auto factors = sampleFactors();
     constexpr int kRes = 40;
-    // x = n0, n1, ts, te, r
+    // x = n0, n1, ts, te, r; ts <= te as in every model (semantics §2: ts < te, and ts = te here
+    // for a zero-length interval)
     checkPropagator({{0, 2}, {0, 2}, {0, 2}, {1, 3}, {0, kRes}},
-                    [&](CheckSpace& s) { reliabilityBound(s, {s.x[0], s.x[1]}, s.x[2], s.x[3], s.x[4], factors, kRes); },
+                    [&](CheckSpace& s) {
+                      Gecode::rel(s, s.x[2], Gecode::IRT_LQ, s.x[3]);
+                      reliabilityBound(s, {s.x[0], s.x[1]}, s.x[2], s.x[3], s.x[4], factors, kRes);
+                    },
                     [&](const std::vector<int>& a) {
-                      return a[4] == scaledReliability(factors, {a[0], a[1]}, a[2], a[3], kRes);
+                      return a[2] <= a[3] && a[4] == spec::scaledReliability(factors, {a[0], a[1]}, a[2], a[3], kRes);
                     },
                     400);
   }
@@ -87,7 +94,7 @@ TEST_SUITE("propagators") {
                       reliabilityBound(s, {s.x[0]}, s.x[1], s.x[2], s.x[3], s.x[4], one, kRes);
                     },
                     [&](const std::vector<int>& a) {
-                      return a[3] == a[2] - a[1] && a[4] == scaledReliability(one, {a[0]}, a[1], a[2], kRes);
+                      return a[3] == a[2] - a[1] && a[4] == spec::scaledReliability(one, {a[0]}, a[1], a[2], kRes);
                     },
                     400);
   }
@@ -136,7 +143,7 @@ TEST_SUITE("propagators") {
                       transportCapacity(s, {s.x[0], s.x[1], s.x[2], s.x[3]}, {s.x[4], s.x[5], s.x[6], s.x[7]}, data);
                     },
                     [&](const std::vector<int>& a) {
-                      return legsWithinCapacity(data, {a[0], a[1], a[2], a[3]}, {a[4], a[5], a[6], a[7]});
+                      return spec::capacityHolds(data, {a[0], a[1], a[2], a[3]}, {a[4], a[5], a[6], a[7]});
                     });
   }
 
@@ -158,31 +165,37 @@ TEST_SUITE("propagators") {
                     [&](CheckSpace& s) {
                       routePresence(s, {s.boolOf(0), s.boolOf(1), s.boolOf(2)}, {s.x[3], s.x[4], s.x[5]}, data);
                     },
-                    [&](const std::vector<int>& a) { return presenceHolds(data, {a[0], a[1], a[2]}, {a[3], a[4], a[5]}); });
+                    [&](const std::vector<int>& a) { return spec::presentWhereServing(data, {a[0], a[1], a[2]}, {a[3], a[4], a[5]}); });
   }
 
   TEST_CASE("leg timing: the gap holds travel plus reconfiguration on every assignment") {
-    LegTimingData data;
-    data.locations = 2;
-    data.layer = 1;
-    data.type = {0, 0, 1};
-    data.mobile = {true, true, false};
-    data.travel = {{0, 2, 2, 0}, {0, 100, 100, 0}};
-    data.coalitionSeconds = 1;
-    data.agentSeconds = 1;
-    // pos agent-major: agent a layers 0..2 at x[3a..3a+2]; then the gap between layers 1 and 2
-    std::vector<std::pair<int, int>> dom(9, {0, 1});
-    dom.push_back({0, 9});
-    auto posOf = [](const std::vector<int>& a) {
-      return std::vector<std::vector<int>>{{a[0], a[1], a[2]}, {a[3], a[4], a[5]}, {a[6], a[7], a[8]}};
-    };
-    checkPropagator(dom,
-                    [&](CheckSpace& s) {
-                      Gecode::IntVarArgs pos;
-                      for (int i = 0; i < 9; ++i) pos << s.x[i];
-                      legTiming(s, pos, s.x[9], data);
-                    },
-                    [&](const std::vector<int>& a) { return a[9] >= requiredGap(data, posOf(a)); }, 400);
+    // Paper and upstream rho, t_a = 2 s and t_b = 1 s (different, so that counting coalitions and
+    // counting agents are told apart; two merging singletons then need 2*2 + 2*1 = 6 s).
+    for (bool upstream : {false, true}) {
+      CAPTURE(upstream);
+      LegTimingData data;
+      data.locations = 2;
+      data.layer = 1;
+      data.type = {0, 0, 1};
+      data.mobile = {true, true, false};
+      data.travel = {{0, 2, 2, 0}, {0, 100, 100, 0}};
+      data.coalitionSeconds = 2;
+      data.agentSeconds = 1;
+      data.upstreamFormula = upstream;
+      // pos agent-major: agent a layers 0..2 at x[3a..3a+2]; then the gap between layers 1 and 2
+      std::vector<std::pair<int, int>> dom(9, {0, 1});
+      dom.push_back({0, 11});
+      auto posOf = [](const std::vector<int>& a) {
+        return std::vector<std::vector<int>>{{a[0], a[1], a[2]}, {a[3], a[4], a[5]}, {a[6], a[7], a[8]}};
+      };
+      checkPropagator(dom,
+                      [&](CheckSpace& s) {
+                        Gecode::IntVarArgs pos;
+                        for (int i = 0; i < 9; ++i) pos << s.x[i];
+                        legTiming(s, pos, s.x[9], data);
+                      },
+                      [&](const std::vector<int>& a) { return a[9] >= spec::neededGap(data, posOf(a)); }, 400);
+    }
   }
 
   TEST_CASE("leg timing: rho of the paper formula and of the upstream sum") {
@@ -202,8 +215,7 @@ TEST_SUITE("propagators") {
                       energyBound(s, {s.boolOf(0), s.boolOf(1), s.boolOf(2)}, s.x[3], s.x[4], power, scale);
                     },
                     [&](const std::vector<int>& a) {
-                      const double w = power[0] * a[0] + power[1] * a[1] + power[2] * a[2];
-                      return a[4] == scaledEnergy(scale, w, a[3]);
+                      return a[4] == spec::scaledEnergy(scale, power, {a[0], a[1], a[2]}, a[3]);
                     });
   }
 
