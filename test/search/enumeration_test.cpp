@@ -19,6 +19,7 @@
 #include "exhaustive_enumerator.hpp"
 #include "search/solve.hpp"
 #include "tiny_mission_generator.hpp"
+#include "test/violations.hpp"
 
 using namespace redplan;
 
@@ -27,12 +28,6 @@ namespace {
 // Seeds of the generated missions. Excluded seeds (solver and enumerator disagree): none.
 constexpr std::uint32_t kFirstSeed = 1;
 constexpr std::uint32_t kMissions = 30;
-
-std::string violations(const cp::VerificationReport& r) {
-  std::string all;
-  for (const auto& v : r.violations) all += std::string(cp::toString(v.kind)) + ": " + v.message + "\n";
-  return all;
-}
 
 /// Did the run search only one leg per agent and gap (the enumerator's own restriction)?
 bool oneLegPerGap(const search::SolveResult& r) {
@@ -112,7 +107,7 @@ TEST_CASE("enumeration: the proved optimum equals the exhaustive optimum on gene
     REQUIRE(solved.best);
     if (oneLegPerGap(solved)) CHECK((solved.best->options.legPolicy == cp::LegPolicy::OnePerTimepointSlot));
     const auto report = cp::verifyPlan(mission, *solved.best, solved.best->options);
-    INFO(violations(report));
+    INFO(test::violationText(report));
     CHECK(report.valid());
     CHECK(std::abs(solved.best->cost.cost - report.score.cost) <= 1e-4);
     matchesLayered(solved, report.score.cost, *reference.optimum);
@@ -121,7 +116,7 @@ TEST_CASE("enumeration: the proved optimum equals the exhaustive optimum on gene
       REQUIRE((other.status == search::exhaustedStatus(true, other.restrictions)));
       REQUIRE(other.best);
       const auto otherReport = cp::verifyPlan(mission, *other.best, other.best->options);
-      INFO(violations(otherReport));
+      INFO(test::violationText(otherReport));
       CHECK(otherReport.valid());
       matchesLayered(other, otherReport.score.cost, *reference.optimum);
     }

@@ -28,6 +28,7 @@
 #include "search/solve.hpp"
 #include "test_paths.hpp"
 #include "tiny_mission_generator.hpp"
+#include "test/violations.hpp"
 
 using namespace redplan;
 
@@ -90,9 +91,7 @@ test::ExactEnumeration compare(const std::string& xml, const std::string& label,
   std::optional<double> solverCost;
   if (solved.best) {
     const auto report = cp::verifyPlan(mission, *solved.best, solved.best->options);
-    std::string violations;
-    for (const auto& v : report.violations) violations += std::string(cp::toString(v.kind)) + ": " + v.message + "\n";
-    INFO(violations);
+    INFO(test::violationText(report));
     CHECK(report.valid());
     solverCost = report.score.cost;
     CHECK(std::abs(solved.best->cost.cost - report.score.cost) <= kTolerance);
