@@ -21,8 +21,9 @@ function(redplan_test_folder folder)
   target_link_libraries(test_${name} PRIVATE redplan_test_main ${ARGN}
     fmt::fmt nlohmann_json::nlohmann_json)
   add_dependencies(test_${name} redplan)
+  # Corpus tests exit 77 when ../shared/corpus is absent (test/corpus.hpp): ctest says "skipped".
   doctest_discover_tests(test_${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES TIMEOUT 600)
+    PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77 ENVIRONMENT REDPLAN_CTEST_SKIP_CODE=77)
 endfunction()
 
 redplan_test_folder(common       redplan_common)
@@ -33,7 +34,7 @@ redplan_test_folder(cp/plan      redplan_plan)
 redplan_test_folder(cp/generator redplan_generator)
 redplan_test_folder(flow         redplan_flow glpk::glpk)
 redplan_test_folder(propagators  redplan_propagators)
-redplan_test_folder(cp/model     redplan_model)
+redplan_test_folder(cp/model     redplan_model redplan_search)  # cost_bounds_test solves too
 redplan_test_folder(search       redplan_search redplan_generator)
 redplan_test_folder(sim          redplan_sim)
 redplan_test_folder(app          redplan_search)

@@ -19,6 +19,8 @@
 #include <unistd.h>
 #include <vector>
 
+#include "test/corpus.hpp"
+#include "test/redplan_process.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -38,19 +40,8 @@ fs::path scratch(const std::string& name) {
 }
 
 Answer run(const std::string& args) {
-  const fs::path errFile = scratch("stderr.txt");
-  const std::string cmd = kRedplanExe.string() + " " + args + " >/dev/null 2>" + errFile.string();
-  const auto t0 = std::chrono::steady_clock::now();
-  const int status = std::system(cmd.c_str());
-  Answer a;
-  a.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  a.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(errFile);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  a.err = ss.str();
-  fs::remove(errFile);
-  return a;
+  const auto r = redplan::test::runRedplan(args);
+  return Answer{r.code, r.err, r.seconds};
 }
 
 /// Mission files: every .xml under the corpus that is not a planner configuration.
@@ -70,10 +61,7 @@ std::vector<fs::path> corpusMissions() {
 
 TEST_SUITE("app") {
 TEST_CASE("corpus answers: every corpus mission file gets a plan, a proof of infeasibility, a precise error or a limit") {
-  if (!redplan::test::corpusAvailable()) {
-    MESSAGE("SKIPPED: corpus not found at " << kCorpusDir);
-    return;
-  }
+  REDPLAN_SKIP_WITHOUT_CORPUS();
   constexpr double kLimit = 0.5;
   const auto files = corpusMissions();
   CHECK(files.size() >= 50);

@@ -28,13 +28,14 @@
 #include "search/solve.hpp"
 #include "test_paths.hpp"
 #include "tiny_mission_generator.hpp"
+#include "test/violations.hpp"
 
 using namespace redplan;
 
 namespace {
 
 constexpr std::uint32_t kPartialOrderMissions = 24;
-constexpr std::uint32_t kFerryMissions = 12;
+constexpr std::uint32_t kFerryMissions = 16;
 constexpr double kTolerance = 1e-6;
 
 /// Outcome counts of a family.
@@ -90,9 +91,7 @@ test::ExactEnumeration compare(const std::string& xml, const std::string& label,
   std::optional<double> solverCost;
   if (solved.best) {
     const auto report = cp::verifyPlan(mission, *solved.best, solved.best->options);
-    std::string violations;
-    for (const auto& v : report.violations) violations += std::string(cp::toString(v.kind)) + ": " + v.message + "\n";
-    INFO(violations);
+    INFO(test::violationText(report));
     CHECK(report.valid());
     solverCost = report.score.cost;
     CHECK(std::abs(solved.best->cost.cost - report.score.cost) <= kTolerance);
@@ -153,6 +152,7 @@ TEST_CASE("exact enumeration: partially ordered tiny missions match the exhausti
 
 TEST_CASE("exact enumeration: ferry missions need several legs in one gap and match the exhaustive optimum") {
   Tally tally;
+  int chains = 0;  // missions whose timepoints form a chain
   cp::LoadOptions load;
   load.catalog = orgmodel::Catalog::fromEnvironment();
   for (std::uint32_t seed = 1; seed <= kFerryMissions; ++seed) {
@@ -161,6 +161,8 @@ TEST_CASE("exact enumeration: ferry missions need several legs in one gap and ma
     INFO(tiny.xml);
     const auto exact = compare(tiny.xml, fmt::format("ferry-{}", seed), tally);
     REQUIRE(exact.optimum);  // every ferry mission has a plan (two trips)
+    if (tiny.timeline.empty()) continue;  // no chain: the layered reference needs one order
+    ++chains;
     // The one-leg-per-gap optimum over the chain's layers (the model's old restriction).
     auto loaded = cp::loadMissionText(tiny.xml, fmt::format("ferry-{}.xml", seed), load);
     REQUIRE(loaded.mission);
@@ -173,9 +175,11 @@ TEST_CASE("exact enumeration: ferry missions need several legs in one gap and ma
   }
   MESSAGE(kFerryMissions, " ferry missions: ", tally.exact, " matched exactly (optimal/infeasible), ", tally.restricted,
           " optimal-under-restriction, ", tally.restrictedInfeasible, " infeasible-under-restriction, ", tally.limit,
-          " stopped by a limit; the exhaustive optimum beats one leg per gap on ", tally.beatsOneLeg, "\n", tally.lines);
+          " stopped by a limit; the exhaustive optimum beats one leg per gap on ", tally.beatsOneLeg, " of ", chains,
+          " chains\n", tally.lines);
   // The family really needs several legs in one gap (so this test can fail a one-leg solver).
-  CHECK(tally.beatsOneLeg >= static_cast<int>(kFerryMissions) / 2);
+  CHECK(chains >= static_cast<int>(kFerryMissions) / 2);
+  CHECK(tally.beatsOneLeg >= chains / 2);
 }
 
 TEST_CASE("exact enumeration: the issue's bundled missions (ferry, renumbered partial-order visits)") {
@@ -197,5 +201,26 @@ TEST_CASE("exact enumeration: the issue's bundled missions (ferry, renumbered pa
   CHECK(optima[1] == doctest::Approx(-109.7974).epsilon(1e-6));
   MESSAGE("bundled missions: ", tally.exact, " matched exactly, ", tally.restricted, " optimal-under-restriction, ",
           tally.restrictedInfeasible, " infeasible-under-restriction\n", tally.lines);
+}
+
+TEST_CASE("exact enumeration: a reconfiguration may run while its agents still serve a requirement") {
+  // One SherpaTT and one Payload at the depot on [t0,t1] for at least 1800 s; the Payload is
+  // needed 1 km away on [t2,t3]. Coupling (rho = 2 x 600 + 2 x 100 = 1400 s) counts from the last
+  // arrival (time 0, semantics §3.4 and the verifier), so the pair leaves at tau(t1) = 1800 s,
+  // not at tau(t1) + rho: t2 = 1800 + 2000 s. A model departing at tau_k + rho misses this plan.
+  std::string xml = test::tinyMissionHead("rho-during-start", 1, 0, 1);
+  xml += "  <constants>\n    <location><id>depot</id><x>0</x><y>0</y><z>0</z></location>\n"
+         "    <location><id>site</id><x>1000</x><y>0</y><z>0</z></location>\n  </constants>\n  <requirements>\n";
+  xml += test::tinyRequirement(0, "depot", "t0", "t1", {{"SherpaTT", 1}, {"Payload", 1}});
+  xml += test::tinyRequirement(1, "site", "t2", "t3", {{"Payload", 1}});
+  xml += "  </requirements>\n  <constraints>\n    <temporal-constraints>\n      <lessThan lval=\"t1\" rval=\"t2\"/>\n"
+         "      <duration min=\"1800\"><from>t0</from><to>t1</to></duration>\n    </temporal-constraints>\n  </constraints>\n</mission>\n";
+  Tally tally;
+  const auto exact = compare(xml, "rho-during-start", tally);
+  REQUIRE(exact.best);
+  REQUIRE(exact.best->legs.size() == 1);
+  CHECK(exact.best->legs[0].departure == doctest::Approx(1800));
+  CHECK(exact.best->timeOf("t2").value_or(0) == doctest::Approx(3800));
+  MESSAGE(tally.lines);
 }
 }
