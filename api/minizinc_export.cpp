@@ -190,7 +190,7 @@ std::string exportMiniZinc(const ModelInstance& in, Diagnostics& diags) {
     << "constraint forall (k in 0.." << K - 2 << ") (\n"
     << "  redplan_transport_capacity([pos[a, k] | a in 1.." << A << "], [pos[a, k + 1] | a in 1.." << A << "], " << L
     << ", demand, capacity) /\\\n"
-    << "  redplan_leg_timing([pos[a, j] | a in 1.." << A << ", j in 0..k + 1], gap[k], k, " << L
+    << "  redplan_leg_timing([pos[a, j] | a in 1.." << A << ", j in 0..k + 1], gap[k], [tau[layer_tp[j]] | j in 0..k + 1], k, " << L
     << ", agent_type, agent_mobile, travel, " << real(sem.rhoCoalitionSeconds()) << ", " << real(sem.rhoAgentSeconds()) << ", "
     << (sem.rho == cp::RhoVariant::Upstream ? 1 : 0) << "));\n";
   o << "% occupancy: requirements active at one layer at different locations share the pool\n";

@@ -209,27 +209,31 @@ void postRoutePresence(FlatZincSpace& s, const ConExpr& ce) {
   propagators::routePresence(s, x, pos, data);
 }
 
-// redplan_leg_timing(array[int] of var int: pos, var int: gap, int: layer, int: locations,
+// redplan_leg_timing(array[int] of var int: pos, var int: gap, array[int] of var int: tau,
+//                    int: layer, int: locations,
 //                    array[int] of int: type, array[int] of int: mobile, array[int] of int: travel,
 //                    float: coalition_seconds, float: agent_seconds, int: upstream)
-// pos: agents x (layer + 2), agent-major; travel: types x locations x locations [s].
+// pos: agents x (layer + 2), agent-major; tau: layer times 0..layer+1; travel: types x locations x
+// locations [s].
 void postLegTiming(FlatZincSpace& s, const ConExpr& ce) {
-  checkExactly(ce, 10);
+  checkExactly(ce, 11);
   const auto pos = varInts(s, ce, 0, "pos");
   Gecode::IntVar gap = s.arg2IntVar(arg(ce, 1));
+  const auto tau = varInts(s, ce, 2, "tau");
   propagators::LegTimingData data;
-  data.layer = parInt(ce, 2, "layer");
-  data.locations = parInt(ce, 3, "locations");
-  data.type = parInts(ce, 4, "type");
-  const auto mobile = parInts(ce, 5, "mobile");
-  const auto travel = parInts(ce, 6, "travel");
-  data.coalitionSeconds = parFloat(ce, 7, "coalition_seconds");
-  data.agentSeconds = parFloat(ce, 8, "agent_seconds");
-  data.upstreamFormula = parInt(ce, 9, "upstream") != 0;
+  data.layer = parInt(ce, 3, "layer");
+  data.locations = parInt(ce, 4, "locations");
+  data.type = parInts(ce, 5, "type");
+  const auto mobile = parInts(ce, 6, "mobile");
+  const auto travel = parInts(ce, 7, "travel");
+  data.coalitionSeconds = parFloat(ce, 8, "coalition_seconds");
+  data.agentSeconds = parFloat(ce, 9, "agent_seconds");
+  data.upstreamFormula = parInt(ce, 10, "upstream") != 0;
   const std::size_t agents = data.type.size();
   checkSize(ce, "mobile", mobile.size(), agents);
   if (data.layer < 0 || data.locations < 1) fail(ce, "layer must be >= 0 and locations >= 1");
   checkSize(ce, "pos", static_cast<std::size_t>(pos.size()), agents * static_cast<std::size_t>(data.layer + 2));
+  checkSize(ce, "tau", static_cast<std::size_t>(tau.size()), static_cast<std::size_t>(data.layer + 2));
   const std::size_t square = static_cast<std::size_t>(data.locations) * static_cast<std::size_t>(data.locations);
   if (travel.size() % square != 0) fail(ce, "argument travel is not types x locations x locations");
   for (std::size_t t = 0; t < travel.size() / square; ++t)
@@ -239,7 +243,7 @@ void postLegTiming(FlatZincSpace& s, const ConExpr& ce) {
       fail(ce, "argument type: agent " + std::to_string(a + 1) + " has no travel table");
     data.mobile.push_back(mobile[a] != 0);
   }
-  propagators::legTiming(s, pos, gap, std::move(data));
+  propagators::legTiming(s, pos, gap, tau, std::move(data));
 }
 
 /// One registered global: its name and its checked poster.

@@ -38,7 +38,38 @@ long long coalitionKey(int a, int k, int locations, At at) {
   }
   return -1 - a;
 }
+
+/// The layer at which agent a last arrived before layer k (the end of its last move), 0 if never.
+template <class At>
+int arrivalLayer(int a, int k, At at) {
+  for (int j = k - 1; j >= 0; --j)
+    if (at(a, j) != at(a, j + 1)) return j + 1;
+  return 0;
+}
 }  // namespace
+
+bool legTimesHold(const LegTimingData& data, const std::vector<std::vector<int>>& pos, const std::vector<int>& tau) {
+  const int k = data.layer;
+  const int nl = data.locations;
+  auto at = [&](int a, int j) { return pos[static_cast<std::size_t>(a)][static_cast<std::size_t>(j)]; };
+  std::map<int, std::vector<long long>> keys;
+  std::map<int, int> travel, arrived;  // leg -> slowest mobile member, latest arrival layer
+  for (int a = 0; a < static_cast<int>(pos.size()); ++a) {
+    const int l = at(a, k), l2 = at(a, k + 1);
+    if (l == l2) continue;
+    const int leg = l * nl + l2;
+    keys[leg].push_back(coalitionKey(a, k, nl, at));
+    arrived[leg] = std::max(arrived[leg], arrivalLayer(a, k, at));
+    if (data.mobile[static_cast<std::size_t>(a)])
+      travel[leg] = std::max(travel[leg], data.travel[static_cast<std::size_t>(data.type[static_cast<std::size_t>(a)])][static_cast<std::size_t>(leg)]);
+  }
+  auto t = [&](int j) { return static_cast<long long>(tau[static_cast<std::size_t>(j)]); };
+  for (const auto& [leg, ks] : keys) {
+    const long long departure = std::max(t(k), t(arrived[leg]) + reconfigurationSeconds(ks, data));
+    if (departure + travel[leg] > t(k + 1)) return false;
+  }
+  return true;
+}
 
 long long requiredGap(const LegTimingData& data, const std::vector<std::vector<int>>& pos) {
   const int k = data.layer;
@@ -61,16 +92,19 @@ long long requiredGap(const LegTimingData& data, const std::vector<std::vector<i
   return need;
 }
 
-LegTiming::LegTiming(Home home, ViewArray<IntView>& pos, IntView gap, std::shared_ptr<const LegTimingData> data)
-    : Propagator(home), pos_(pos), gap_(gap), data_(std::move(data)) {
+LegTiming::LegTiming(Home home, ViewArray<IntView>& pos, IntView gap, ViewArray<IntView>& tau,
+                     std::shared_ptr<const LegTimingData> data)
+    : Propagator(home), pos_(pos), gap_(gap), tau_(tau), data_(std::move(data)) {
   pos_.subscribe(home, *this, Int::PC_INT_DOM);
   gap_.subscribe(home, *this, Int::PC_INT_BND);
+  tau_.subscribe(home, *this, Int::PC_INT_BND);
   home.notice(*this, AP_DISPOSE);
 }
 
 LegTiming::LegTiming(Space& home, LegTiming& other) : Propagator(home, other), data_(other.data_) {
   pos_.update(home, other.pos_);
   gap_.update(home, other.gap_);
+  tau_.update(home, other.tau_);
 }
 
 Propagator* LegTiming::copy(Space& home) { return new (home) LegTiming(home, *this); }
@@ -82,12 +116,14 @@ PropCost LegTiming::cost(const Space&, const ModEventDelta&) const {
 void LegTiming::reschedule(Space& home) {
   pos_.reschedule(home, *this, Int::PC_INT_DOM);
   gap_.reschedule(home, *this, Int::PC_INT_BND);
+  tau_.reschedule(home, *this, Int::PC_INT_BND);
 }
 
 std::size_t LegTiming::dispose(Space& home) {
   home.ignore(*this, AP_DISPOSE);
   pos_.cancel(home, *this, Int::PC_INT_DOM);
   gap_.cancel(home, *this, Int::PC_INT_BND);
+  tau_.cancel(home, *this, Int::PC_INT_BND);
   data_.~shared_ptr();
   (void)Propagator::dispose(home);
   return sizeof(*this);
@@ -102,7 +138,8 @@ ExecStatus LegTiming::propagate(Space& home, const ModEventDelta&) {
   auto view = [&](int a, int j) -> IntView& { return pos_[a * width + j]; };
   // 1. Lower bound on the gap from the members certain to make each leg.
   std::map<int, std::vector<long long>> keys;
-  std::map<int, int> travel;
+  std::map<int, int> travel, arrived;  // leg -> slowest certain mobile member, latest arrival layer
+  const bool withTimes = tau_.size() == width;
   bool allFixed = true;
   for (int a = 0; a < n; ++a) {
     IntView& p0 = view(a, k);
@@ -119,14 +156,30 @@ ExecStatus LegTiming::propagate(Space& home, const ModEventDelta&) {
     }
     bool historyFixed = true;
     for (int j = 0; j < k && historyFixed; ++j) historyFixed = view(a, j).assigned();
-    if (historyFixed) keys[leg].push_back(coalitionKey(a, k, nl, [&](int b, int j) { return view(b, j).val(); }));
-    else allFixed = false;
+    if (historyFixed) {
+      auto fixedAt = [&](int b, int j) { return view(b, j).val(); };
+      keys[leg].push_back(coalitionKey(a, k, nl, fixedAt));
+      arrived[leg] = std::max(arrived[leg], arrivalLayer(a, k, fixedAt));
+    } else {
+      allFixed = false;
+    }
   }
   long long need = 0;
   for (const auto& [leg, t] : travel) need = std::max<long long>(need, t);
   for (const auto& [leg, ks] : keys) {
     auto it = travel.find(leg);
-    need = std::max<long long>(need, (it != travel.end() ? it->second : 0) + reconfigurationSeconds(ks, d));
+    const long long tt = it != travel.end() ? it->second : 0;
+    const long long rho = reconfigurationSeconds(ks, d);
+    if (!withTimes) {
+      need = std::max<long long>(need, tt + rho);
+    } else if (rho > 0) {
+      // More members only add coalitions and arrive no earlier, so this bound stays valid.
+      IntView& from = tau_[arrived[leg]];
+      IntView& next = tau_[k + 1];
+      if (from.min() + rho + tt > Int::Limits::max) return ES_FAILED;
+      GECODE_ME_CHECK(next.gq(home, static_cast<int>(from.min() + rho + tt)));
+      GECODE_ME_CHECK(from.lq(home, static_cast<int>(next.max() - rho - tt)));
+    }
   }
   if (need > Int::Limits::max) return ES_FAILED;
   GECODE_ME_CHECK(gap_.gq(home, static_cast<int>(need)));
@@ -146,16 +199,25 @@ ExecStatus LegTiming::propagate(Space& home, const ModEventDelta&) {
     }
     for (int i = 0; i < nd; ++i) GECODE_ME_CHECK(p1.nq(home, drop[i]));
   }
-  if (allFixed) return home.ES_SUBSUMED(*this);
+  // With layer times the bounds above follow tau_alpha, which may still move.
+  bool timesFixed = true;
+  for (int j = 0; j < tau_.size() && timesFixed; ++j) timesFixed = tau_[j].assigned();
+  if (allFixed && timesFixed) return home.ES_SUBSUMED(*this);
   return ES_NOFIX;
 }
 
-ExecStatus LegTiming::post(Home home, ViewArray<IntView>& pos, IntView gap, std::shared_ptr<const LegTimingData> data) {
-  (void) new (home) LegTiming(home, pos, gap, std::move(data));
+ExecStatus LegTiming::post(Home home, ViewArray<IntView>& pos, IntView gap, ViewArray<IntView>& tau,
+                           std::shared_ptr<const LegTimingData> data) {
+  (void) new (home) LegTiming(home, pos, gap, tau, std::move(data));
   return ES_OK;
 }
 
 void legTiming(Home home, const IntVarArgs& pos, IntVar gap, LegTimingData data) {
+  legTiming(home, pos, gap, IntVarArgs(), std::move(data));
+}
+
+void legTiming(Home home, const IntVarArgs& pos, IntVar gap, const IntVarArgs& tau, LegTimingData data) {
+  if (tau.size() != 0 && tau.size() != data.layer + 2) throw ArgumentError("legTiming", "tau must hold the layer times 0..layer+1");
   const int width = data.layer + 2;
   if (data.layer < 0 || pos.size() % width != 0) throw ArgumentError("legTiming", "positions are not agents x (layer+2)");
   const auto n = static_cast<std::size_t>(pos.size() / width);
@@ -167,8 +229,9 @@ void legTiming(Home home, const IntVarArgs& pos, IntVar gap, LegTimingData data)
     if (t < 0 || static_cast<std::size_t>(t) >= data.travel.size()) throw ArgumentError("legTiming", "unknown type");
   GECODE_POST;
   ViewArray<IntView> p(home, pos);
+  ViewArray<IntView> t(home, tau);
   GECODE_ME_FAIL(IntView(gap).gq(home, 0));
-  GECODE_ES_FAIL(LegTiming::post(home, p, IntView(gap), std::make_shared<const LegTimingData>(std::move(data))));
+  GECODE_ES_FAIL(LegTiming::post(home, p, IntView(gap), t, std::make_shared<const LegTimingData>(std::move(data))));
 }
 
 }  // namespace redplan::propagators

@@ -5,8 +5,14 @@
 // distance / v of its slowest carrier and departs after the reconfiguration at l has finished).
 // rho follows the verifier's reading: the members are partitioned by the leg they arrived on
 // (agents that never moved form singleton coalitions); with more than one coalition
-// rho = t_a * #coalitions + t_b * |G| (paper), or the upstream sum. Departing at tau_k + rho is
-// always late enough, since every member has arrived by tau_k.
+// rho = t_a * #coalitions + t_b * |G| (paper), or the upstream sum.
+// The reconfiguration may start as soon as the last member has arrived (semantics §3.4 asks only
+// that the departure follows it), possibly long before tau_k while the members still serve there.
+// Given the layer times, the leg departs at max(tau_k, tau_alpha + rho), alpha being the layer at
+// which the group's last member arrived (its last move ended there; 0 if it never moved):
+//   tau_{k+1} >= tau_k + travel  and  tau_{k+1} >= tau_alpha + rho + travel.
+// Without the layer times (the gap-only form kept for FlatZinc and old callers) the leg departs at
+// tau_k + rho, which is always late enough but may be later than necessary.
 // Before all positions are known the bound uses the members that are certain (rho and travel
 // both grow with the group); the propagator also removes destinations a mobile agent cannot reach
 // within the largest possible gap. The model posts tau_{k+1} = tau_k + gap_k; bounding the gap variable
@@ -39,11 +45,18 @@ struct LegTimingData {
 /// pos[agent][layer 0..layer+1].
 [[nodiscard]] long long requiredGap(const LegTimingData& data, const std::vector<std::vector<int>>& pos);
 
-/// The propagator (views: positions agent-major with layer+2 entries per agent, gap_k).
+/// Checker of the layer-time form: the layer times tau[0..layer+1] hold every leg of gap `layer`
+/// (departure at max(tau_k, tau of the last member's arrival layer + rho), then the travel).
+[[nodiscard]] bool legTimesHold(const LegTimingData& data, const std::vector<std::vector<int>>& pos,
+                                const std::vector<int>& tau);
+
+/// The propagator (views: positions agent-major with layer+2 entries per agent, gap_k, and the
+/// layer times 0..k+1 or none).
 class LegTiming : public Gecode::Propagator {
  public:
   static Gecode::ExecStatus post(Gecode::Home home, Gecode::ViewArray<Gecode::Int::IntView>& pos,
-                                 Gecode::Int::IntView gap, std::shared_ptr<const LegTimingData> data);
+                                 Gecode::Int::IntView gap, Gecode::ViewArray<Gecode::Int::IntView>& tau,
+                                 std::shared_ptr<const LegTimingData> data);
   LegTiming(Gecode::Space& home, LegTiming& other);
   Gecode::Propagator* copy(Gecode::Space& home) override;
   Gecode::PropCost cost(const Gecode::Space& home, const Gecode::ModEventDelta& med) const override;
@@ -53,13 +66,19 @@ class LegTiming : public Gecode::Propagator {
 
  private:
   LegTiming(Gecode::Home home, Gecode::ViewArray<Gecode::Int::IntView>& pos, Gecode::Int::IntView gap,
-            std::shared_ptr<const LegTimingData> data);
+            Gecode::ViewArray<Gecode::Int::IntView>& tau, std::shared_ptr<const LegTimingData> data);
   Gecode::ViewArray<Gecode::Int::IntView> pos_;
   Gecode::Int::IntView gap_;
+  Gecode::ViewArray<Gecode::Int::IntView> tau_;  // layer times 0..k+1, or empty
   std::shared_ptr<const LegTimingData> data_;
 };
 
 /// Post gap >= need of the legs of gap data.layer; pos holds, per agent, layers 0..layer+1 (agent-major).
+/// Every leg departs at tau_k + rho.
 void legTiming(Gecode::Home home, const Gecode::IntVarArgs& pos, Gecode::IntVar gap, LegTimingData data);
+/// The same with the layer times tau[0..layer+1] (gap = tau[layer+1] - tau[layer] is the caller's):
+/// the reconfiguration may start when the group's last member arrived.
+void legTiming(Gecode::Home home, const Gecode::IntVarArgs& pos, Gecode::IntVar gap, const Gecode::IntVarArgs& tau,
+               LegTimingData data);
 
 }  // namespace redplan::propagators

@@ -280,6 +280,13 @@ std::vector<OptionSpec> buildTable() {
                       "search every timepoint order the temporal network allows when there are at most this many "
                       "(0: one order only, named as a restriction)", ""},
                      REDPLAN_REF(model.maxOrders), 0, 100000));
+  t.push_back(intOpt({"model.waypoints", "",
+                      "free layers per gap between timepoints, for several legs per gap (-1: as many as the "
+                      "lone-carrier lemma needs, else none)", ""},
+                     REDPLAN_REF(model.waypoints), -1, 64));
+  t.push_back(intOpt({"model.max-waypoints", "", "at most this many waypoint layers per gap when model.waypoints "
+                      "is -1 (above it the leg bound stays a named restriction)", ""},
+                     REDPLAN_REF(model.maxWaypoints), 0, 64));
   t.push_back(intOpt({"model.max-size", "", "do not post models estimated above this many variables and reified "
                       "arrivals (0 = no limit; docs/design/model.md \"Model size\")", ""},
                      REDPLAN_REF(model.maxModelSize), 0, kNoMax));

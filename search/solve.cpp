@@ -13,6 +13,7 @@
 #include "cp/plan/tidy.hpp"
 #include "cp/model/restrictions.hpp"
 #include "cp/model/timepoint_order.hpp"
+#include "cp/model/waypoints.hpp"
 #include "search/branching.hpp"
 
 namespace redplan::search {
@@ -156,37 +157,25 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
   } else {
     instances.push_back(built.instance);
   }
+  // Waypoint layers (several legs per gap): model.waypoints fixes them per gap; by default
+  // (-1) none, except where the lone-carrier lemma bounds the legs a better plan can need, and
+  // then the search deepens until the bound is met (docs/design/model.md, "Several legs per gap").
+  const bool autoWaypoints = options.model.waypoints < 0;
+  bool loneCarrier = std::any_of(result.restrictions.begin(), result.restrictions.end(),
+                                                  [](const cp::SearchRestriction& r) { return r.id == "one-leg-per-gap"; });
+  for (const auto& inst : instances) loneCarrier = loneCarrier && cp::loneCarrierWaypoints(*inst, 0.0) >= 0;
+  int waypoints = autoWaypoints ? (loneCarrier ? 1 : 0) : options.model.waypoints;
+  const int maxWaypoints = std::max(0, options.model.maxWaypoints);
+  bool legsExact = false;  // the lone-carrier bound was met: no leg restriction remains
+
   struct OrderRun {
     std::unique_ptr<cp::MissionModel> root;
     double rootBound = 0;
   };
-  std::vector<OrderRun> runs;
-  for (const auto& inst : instances) {
-    OrderRun run;
-    run.root = std::make_unique<cp::MissionModel>(inst);
-    postMissionBranching(*run.root, options.search, options.seed);
-    if (result.stats.variables == 0) {
-      Gecode::IntVarArgs ints;
-      Gecode::BoolVarArgs bools;
-      missionDecisions(*run.root, ints, bools);
-      result.stats.variables = ints.size() + bools.size();
-    }
-    if (run.root->status() == Gecode::SS_FAILED) continue;  // this order has no plan at all
-    run.rootBound = run.root->cost().min() / res;
-    runs.push_back(std::move(run));
-  }
-  result.stats.modelSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  if (runs.empty()) {
-    result.status = exhaustedStatus(false, result.restrictions);
-    return result;
-  }
-  // The most promising order first: a good incumbent early prunes the others.
-  std::stable_sort(runs.begin(), runs.end(), [](const OrderRun& a, const OrderRun& b) { return a.rootBound < b.rootBound; });
-  double rootBound = runs.front().rootBound;
-  result.stats.rootBound = rootBound;
-
   EngineStats total;
-  double offset = 0;  // seconds spent in earlier orders
+  double offset = 0;  // seconds spent in earlier orders and rounds
+  double rootBound = 0;
+  bool anyRoot = false;
   auto onSolution = [&](const cp::MissionModel& s, const EngineStats& st) {
     if (observer == nullptr) return;
     cp::Plan plan = cp::extractPlan(s);
@@ -211,11 +200,38 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
   bool complete = true;
   std::optional<double> openBound;  // smallest root bound of an order whose search did not finish
   const auto runStart = Clock::now();
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    auto& run = runs[i];
-    SearchOptions so = options.search;
-    const double used = std::chrono::duration<double>(Clock::now() - runStart).count();
-    if (runs.size() > 1) {
+  // One round: every order's model with `perGap` waypoint layers, sharing the incumbent `best`.
+  auto round = [&](int perGap) {
+    complete = true;
+    openBound.reset();
+    std::vector<OrderRun> runs;
+    for (const auto& base : instances) {
+      const auto inst = cp::withWaypoints(base, perGap);
+      OrderRun run;
+      run.root = std::make_unique<cp::MissionModel>(inst);
+      postMissionBranching(*run.root, options.search, options.seed);
+      if (result.stats.variables == 0) {
+        Gecode::IntVarArgs ints;
+        Gecode::BoolVarArgs bools;
+        missionDecisions(*run.root, ints, bools);
+        result.stats.variables = ints.size() + bools.size();
+      }
+      if (run.root->status() == Gecode::SS_FAILED) continue;  // this order has no plan at all
+      run.rootBound = run.root->cost().min() / res;
+      runs.push_back(std::move(run));
+    }
+    if (runs.empty()) return;
+    // The most promising order first: a good incumbent early prunes the others.
+    std::stable_sort(runs.begin(), runs.end(), [](const OrderRun& a, const OrderRun& b) { return a.rootBound < b.rootBound; });
+    if (!anyRoot) {
+      rootBound = runs.front().rootBound;
+      result.stats.rootBound = rootBound;
+      anyRoot = true;
+    }
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      auto& run = runs[i];
+      SearchOptions so = options.search;
+      const double used = std::chrono::duration<double>(Clock::now() - runStart).count();
       // A fair share of what is left; time an order does not use passes to the next ones.
       if (so.timeLimitSeconds > 0) {
         const double left = so.timeLimitSeconds - used;
@@ -229,37 +245,89 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
       if (so.nodeLimit > 0) so.nodeLimit = std::max<std::int64_t>(1, so.nodeLimit - static_cast<std::int64_t>(total.nodes));
       if (so.failLimit > 0) so.failLimit = std::max<std::int64_t>(1, so.failLimit - static_cast<std::int64_t>(total.fails));
       if (best) {
-        // Only plans better than the incumbent of the earlier orders are of interest here.
+        // Only plans better than the incumbent of the earlier orders and rounds are of interest.
         if (run.root->cost().min() >= best->cost().val()) continue;
         Gecode::rel(*run.root, run.root->cost(), Gecode::IRT_LE, best->cost().val());
         if (run.root->status() == Gecode::SS_FAILED) continue;
       }
+      offset = used;
+      auto r = runEngine<cp::MissionModel>(*run.root, so, options.seed, onSolution, decisions);
+      const auto flow = flowStats(*run.root);
+      result.stats.flow.checks += flow.checks;
+      result.stats.flow.lpChecks += flow.lpChecks;
+      result.stats.flow.failures += flow.failures;
+      result.stats.flow.suggestions += flow.suggestions;
+      result.stats.flow.seconds += flow.seconds;
+      result.stats.flow.nogoodsLearnt += flow.nogoodsLearnt;
+      result.stats.flow.nogoodsUsed += flow.nogoodsUsed;
+      if (r.stats.timeToFirstSeconds >= 0 && total.timeToFirstSeconds < 0) total.timeToFirstSeconds = offset + r.stats.timeToFirstSeconds;
+      if (r.stats.timeToBestSeconds >= 0) total.timeToBestSeconds = offset + r.stats.timeToBestSeconds;
+      total.nodes += r.stats.nodes;
+      total.fails += r.stats.fails;
+      total.restarts += r.stats.restarts;
+      total.nogoods += r.stats.nogoods;
+      total.propagations += r.stats.propagations;
+      total.solutions += r.stats.solutions;
+      total.depth = std::max(total.depth, r.stats.depth);
+      total.lnsProofRuns += r.stats.lnsProofRuns;
+      if (r.outcome != EngineOutcome::Complete) {
+        complete = false;
+        openBound = std::min(openBound.value_or(run.rootBound), run.rootBound);
+      }
+      if (r.best) best = std::move(r.best);
     }
-    offset = used;
-    auto r = runEngine<cp::MissionModel>(*run.root, so, options.seed, onSolution, decisions);
-    const auto flow = flowStats(*run.root);
-    result.stats.flow.checks += flow.checks;
-    result.stats.flow.lpChecks += flow.lpChecks;
-    result.stats.flow.failures += flow.failures;
-    result.stats.flow.suggestions += flow.suggestions;
-    result.stats.flow.seconds += flow.seconds;
-    result.stats.flow.nogoodsLearnt += flow.nogoodsLearnt;
-    result.stats.flow.nogoodsUsed += flow.nogoodsUsed;
-    if (r.stats.timeToFirstSeconds >= 0 && total.timeToFirstSeconds < 0) total.timeToFirstSeconds = offset + r.stats.timeToFirstSeconds;
-    if (r.stats.timeToBestSeconds >= 0) total.timeToBestSeconds = offset + r.stats.timeToBestSeconds;
-    total.nodes += r.stats.nodes;
-    total.fails += r.stats.fails;
-    total.restarts += r.stats.restarts;
-    total.nogoods += r.stats.nogoods;
-    total.propagations += r.stats.propagations;
-    total.solutions += r.stats.solutions;
-    total.depth = std::max(total.depth, r.stats.depth);
-    total.lnsProofRuns += r.stats.lnsProofRuns;
-    if (r.outcome != EngineOutcome::Complete) {
-      complete = false;
-      openBound = std::min(openBound.value_or(run.rootBound), run.rootBound);
+  };
+  for (;;) {
+    round(waypoints);
+    if (!loneCarrier || !complete) break;
+    // A fixed model.waypoints is searched once; it is exact if it already meets the bound.
+    // Deepen: the incumbent bounds every better plan's legs per gap (lemma "lone carrier").
+    int need = maxWaypoints + 1;
+    if (best) {
+      need = 0;
+      for (const auto& inst : instances) {
+        const int w = cp::loneCarrierWaypoints(*inst, best->realCost());
+        need = w < 0 ? maxWaypoints + 1 : std::max(need, w);
+      }
     }
-    if (r.best) best = std::move(r.best);
+    if (best && need <= waypoints) {
+      legsExact = true;
+      break;
+    }
+    if (!autoWaypoints || waypoints >= maxWaypoints) break;
+    waypoints = best ? std::min(need, maxWaypoints) : std::min(maxWaypoints, 2 * waypoints + 1);
+  }
+  result.stats.waypoints = waypoints;
+  // The leg restriction as it stands after the rounds; the horizon bound of the model searched.
+  {
+    auto& rs = result.restrictions;
+    auto legs = std::find_if(rs.begin(), rs.end(), [](const cp::SearchRestriction& r) { return r.id == "one-leg-per-gap"; });
+    if (legs != rs.end() && legsExact) {
+      rs.erase(legs);
+    } else if (legs != rs.end() && waypoints > 0) {
+      legs->id = "legs-per-gap";
+      legs->text = fmt::format("at most {} legs per agent between consecutive timepoints ({} waypoint layers per gap, "
+                               "model.waypoints): legs start and end at shared layers, and the agents making the same "
+                               "move between two layers are charged rho as one group",
+                               waypoints + 1, waypoints);
+    }
+    if (waypoints > 0) {
+      const bool horizonNamed = std::any_of(rs.begin(), rs.end(), [](const cp::SearchRestriction& r) { return r.id == "horizon-cap"; });
+      for (const auto& base : instances) {
+        const auto inst = cp::withWaypoints(base, waypoints);
+        if (!horizonNamed && !cp::horizonLemmaHolds(*inst)) {
+          rs.push_back({"horizon-cap", fmt::format("every timepoint at most {} s (the model's horizon bound, not proved "
+                                                   "to keep an optimal plan here)", inst->horizonMax)});
+          break;
+        }
+      }
+    }
+  }
+  result.stats.modelSeconds = std::chrono::duration<double>(Clock::now() - t0).count() -
+                              std::chrono::duration<double>(Clock::now() - runStart).count();
+  if (!anyRoot && !best) {
+    result.status = exhaustedStatus(false, result.restrictions);
+    return result;
   }
   total.elapsedSeconds = std::chrono::duration<double>(Clock::now() - runStart).count();
   result.stats.engine = total;

@@ -61,6 +61,7 @@ struct Stats {
   std::string eMaxRule;             ///< how E_max was obtained
   double eMaxKwh = 0;               ///< the E_max used
   FlowStats flow;                   ///< the transport-flow check (zero when it is off)
+  int waypoints = 0;                ///< waypoint layers per gap of the last model searched
 };
 
 /// What a run produced.

@@ -3,8 +3,8 @@
 // same two layers forms a group; carried agents get carriers with the fewest transfers
 // (carrier_assignment.hpp) and the group is written as one leg per carrier (the carrier and what
 // it carries) when that split exists, fits the gap and is connectable, else as one group leg.
-// Each leg departs at tau_k plus its reconfiguration time rho and arrives after the travel time
-// of its slowest mobile member; the LegTiming propagator guarantees group legs fit before
+// Each leg departs at tau_k, or when its reconfiguration time rho after the last member's arrival
+// has passed if that is later, and arrives after the travel time of its slowest mobile member; the LegTiming propagator guarantees group legs fit before
 // tau_{k+1}, and split legs are only kept when they fit too. Objectives are recomputed in real numbers from the
 // assignment (the model's integer cost only orders solutions).
 #include <algorithm>
@@ -47,8 +47,8 @@ bool connectable(const ModelInstance& in, const std::vector<int>& members) {
   return orgmodel::findCoalitionStructure(*in.mission->model(), pool, connectOnly).feasible;
 }
 
-/// All legs, layer by layer. Departure = tau_k + rho of the leg's own members, partitioned by the
-/// leg each arrived on (the verifier's reading); arrival = departure + the slowest mobile member's
+/// All legs, layer by layer. Departure = max(tau_k, last member's arrival + rho), rho of the leg's
+/// own members, partitioned by the leg each arrived on (the verifier's reading); arrival = departure + the slowest mobile member's
 /// travel. With split = true, a group leg becomes one leg per loaded carrier (the carrier and the
 /// agents assignment gives it) plus one leg of the carriers that carry nothing, when that fits before tau_k+1 and every sub-group is connectable; else it
 /// stays one group leg. Returns nullopt if some group leg no longer fits its gap (only possible
@@ -64,6 +64,7 @@ std::optional<std::vector<WrittenLeg>> writeLegs(const ModelInstance& in, const 
                     assignment.status == CarrierAssignmentStatus::PartlyAssigned);
   std::vector<WrittenLeg> out;
   std::vector<int> lastLeg(static_cast<std::size_t>(A), -1);  // leg each agent last arrived on
+  std::vector<double> arrivedAt(static_cast<std::size_t>(A), 0.0);  // and when
   auto p = [&](int a, int k) { return pos[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)]; };
   auto mobile = [&](int a) { return in.types[static_cast<std::size_t>(in.agents[static_cast<std::size_t>(a)].type)].mobile; };
   // The leg of `members` going from -> to in gap k.
@@ -74,13 +75,16 @@ std::optional<std::vector<WrittenLeg>> writeLegs(const ModelInstance& in, const 
     w.leg.to = in.locations[static_cast<std::size_t>(to)];
     std::vector<long long> keys;
     int travel = 0;
+    double latest = 0.0;  // the reconfiguration starts when the last member has arrived
     for (int a : members) {
+      latest = std::max(latest, arrivedAt[static_cast<std::size_t>(a)]);
       const auto& ag = in.agents[static_cast<std::size_t>(a)];
       (mobile(a) ? w.leg.carriers : w.leg.carried).push_back(ag.name);
       if (mobile(a)) travel = std::max(travel, in.travelSeconds(ag.type, from, to));
       keys.push_back(lastLeg[static_cast<std::size_t>(a)] >= 0 ? lastLeg[static_cast<std::size_t>(a)] : -1 - a);
     }
-    w.leg.departure = tau(k) + propagators::reconfigurationSeconds(keys, timing);
+    const int rho = propagators::reconfigurationSeconds(keys, timing);
+    w.leg.departure = rho > 0 ? std::max(tau(k), latest + rho) : tau(k);
     w.leg.arrival = w.leg.departure + travel;
     return w;
   };
@@ -124,7 +128,10 @@ std::optional<std::vector<WrittenLeg>> writeLegs(const ModelInstance& in, const 
     }
     // Arrival legs are updated after the whole layer: departures of gap k see gap k-1's legs.
     for (auto& w : layer) {
-      for (int a : w.members) lastLeg[static_cast<std::size_t>(a)] = static_cast<int>(out.size());
+      for (int a : w.members) {
+        lastLeg[static_cast<std::size_t>(a)] = static_cast<int>(out.size());
+        arrivedAt[static_cast<std::size_t>(a)] = w.leg.arrival;
+      }
       out.push_back(std::move(w));
     }
   }
@@ -145,10 +152,11 @@ Plan extractPlan(const MissionModel& model) {
   plan.generator = std::string("redplan ") + versionString();
   plan.missionFile = in.missionFile;
   plan.options = sem;
-  plan.options.legPolicy = LegPolicy::OnePerTimepointSlot;  // the layered model's restriction
+  // One leg per timepoint slot is the layered model's restriction unless waypoint layers add more.
+  plan.options.legPolicy = in.waypointsPerGap > 0 ? LegPolicy::Free : LegPolicy::OnePerTimepointSlot;
   plan.status = PlanStatus::Feasible;
   auto tau = [&](int layer) { return static_cast<double>(model.times()[in.layerOrder[static_cast<std::size_t>(layer)]].val()); };
-  for (std::size_t t = 0; t < in.timepoints.size(); ++t)
+  for (std::size_t t = 0; t < static_cast<std::size_t>(in.missionTimepointCount()); ++t)  // no waypoint layer
     plan.times.push_back({in.timepoints[t], static_cast<double>(model.times()[static_cast<int>(t)].val())});
   // Requirements.
   double saf = 1.0;

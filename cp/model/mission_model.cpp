@@ -216,8 +216,8 @@ void MissionModel::postTransport() {
   }
 }
 
-// Leg timing: a gap lasts at least the reconfiguration time plus the slowest mobile member's
-// travel of every leg made in it (groups read from the positions up to the gap's end).
+// Leg timing: every leg made in a gap departs at max(tau_k, arrival of its last member + rho) and
+// then travels at its slowest mobile member's speed (groups read from the positions up to the gap's end).
 void MissionModel::postLegTiming() {
   const auto& in = *instance_;
   const int L = in.locationCount();
@@ -237,12 +237,13 @@ void MissionModel::postLegTiming() {
   timing.agentSeconds = in.options.semantics.rhoAgentSeconds();
   timing.upstreamFormula = in.options.semantics.rho == RhoVariant::Upstream;
   for (int k = 0; k + 1 < in.layerCount(); ++k) {
-    IntVarArgs history;
+    IntVarArgs history, taus;
     for (int a = 0; a < in.agentCount(); ++a)
       for (int j = 0; j <= k + 1; ++j) history << position(a, j);
+    for (int j = 0; j <= k + 1; ++j) taus << layerTime(j);  // rho may start at the last member's arrival
     auto data = timing;
     data.layer = k;
-    propagators::legTiming(*this, history, gaps_[k], std::move(data));
+    propagators::legTiming(*this, history, gaps_[k], taus, std::move(data));
   }
 }
 

@@ -104,6 +104,10 @@ struct ModelInstance {
   std::vector<std::vector<double>> distance;  ///< metres, locations x locations
   std::vector<std::string> limitClasses;      ///< transport-limit classes (e.g. BulkyAgent)
   std::vector<std::string> timepoints;        ///< timepoint names (index = timepoint index)
+  /// The mission's timepoints are the first missionTimepoints entries (-1: all); the others are
+  /// waypoint layers (cp/model/waypoints.hpp), which no plan names.
+  int missionTimepoints = -1;
+  int waypointsPerGap = 0;                    ///< waypoint layers in each gap that has them
   /// Timepoint indices in layer order: a linear extension of the qualitative network.
   /// Layer 0 is the earliest timepoint (tau = 0). Routes make at most one leg between layers.
   std::vector<int> layerOrder;
@@ -117,6 +121,10 @@ struct ModelInstance {
   std::string missionFile;                    ///< for the plan
   std::shared_ptr<const Mission> mission;     ///< the source mission (null for synthetic instances)
 
+  /// Number of the mission's own timepoints (the plan's times).
+  [[nodiscard]] int missionTimepointCount() const {
+    return missionTimepoints >= 0 ? missionTimepoints : static_cast<int>(timepoints.size());
+  }
   /// Layer of a timepoint (inverse of layerOrder).
   [[nodiscard]] int layerOf(int timepoint) const;
 

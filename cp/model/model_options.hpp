@@ -34,6 +34,11 @@ struct ModelOptions {
   /// Search every timepoint order the network allows (one search per linear extension, sharing the
   /// incumbent) when there are at most this many; above, one order only (a named restriction).
   int maxOrders = 24;
+  /// Waypoint layers per gap between timepoints (several legs per gap, cp/model/waypoints.hpp);
+  /// -1: none, except where the lone-carrier lemma bounds the legs a better plan needs, and then as
+  /// many as it asks for, up to maxWaypoints (docs/design/model.md, "Several legs per gap").
+  int waypoints = -1;
+  int maxWaypoints = 8;
   /// Refuse to post a model whose estimate (cp/model/model_size.hpp) exceeds this; 0 = no limit.
   long long maxModelSize = 2000000;
   FlowCheck flowCheck = FlowCheck::Leaves;  ///< transport flow check (docs/design/model.md)

@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "cp/mission/mission.hpp"
 #include "cp/model/timepoint_order.hpp"
 
 namespace redplan::cp {
@@ -97,6 +99,59 @@ bool loneMoverLemmaHolds(const ModelInstance& in) {
       if (!r.start && r.location != a.start && canServe(in, a.type, r)) return false;
   }
   return true;
+}
+
+int loneCarrierWaypoints(const ModelInstance& in, double cost) {
+  const int mover = loneMover(in);
+  const auto& sem = in.options.semantics;
+  if (mover < 0 || sem.alpha <= 0) return -1;
+  const auto& mt = in.typeOf(mover);
+  if (mt.velocity <= 0) return -1;
+  // The shortest leg of any plan: the mover's shortest crossing between two distinct declared
+  // locations (a plan may stop anywhere the mission declares). A "leg" l -> l is dropped first: it
+  // only merges coalitions, and merging at the next real departure instead costs no more
+  // (t_a per coalition and t_b per agent are subadditive), so no later departure is delayed.
+  double shortest = std::numeric_limits<double>::infinity();
+  if (in.mission) {
+    const auto& locs = in.mission->locations();
+    for (const auto& a : locs)
+      for (const auto& b : locs)
+        if (a.id != b.id) shortest = std::min(shortest, in.mission->distance(a.id, b.id).value / mt.velocity);
+  } else {
+    for (std::size_t a = 0; a < in.locations.size(); ++a)
+      for (std::size_t b = 0; b < in.locations.size(); ++b)
+        if (a != b) shortest = std::min(shortest, in.distance[a][b] / mt.velocity);
+  }
+  if (shortest < 1.0 || !std::isfinite(shortest)) return -1;
+  // Power that every valid plan pays over H: agents all of whose type a non-start requirement
+  // needs (they take part), and the mover when one of them must leave its start.
+  const auto perType = in.agentsPerType();
+  std::vector<bool> forced(in.agents.size(), false);
+  bool carryForced = false;
+  for (const auto& r : in.requirements) {
+    if (r.start) continue;
+    for (int a = 0; a < in.agentCount(); ++a) {
+      const auto t = static_cast<std::size_t>(in.agent(a).type);
+      const bool all = r.minCount[t] >= perType[t] ||
+                       (!r.compositions.empty() && std::all_of(r.compositions.begin(), r.compositions.end(),
+                                                               [&](const std::vector<int>& c) { return c[t] >= perType[t]; }));
+      if (!all) continue;
+      forced[static_cast<std::size_t>(a)] = true;
+      if (!in.isMobile(a) && r.location != in.agent(a).start) carryForced = true;
+    }
+  }
+  if (carryForced) forced[static_cast<std::size_t>(mover)] = true;
+  double watts = 0.0;
+  for (int a = 0; a < in.agentCount(); ++a)
+    if (forced[static_cast<std::size_t>(a)]) watts += in.typeOf(a).powerWatts;
+  if (watts <= 0 || in.eMaxKwh <= 0) return -1;
+  // A plan cheaper than `cost` has alpha E / E_max < cost - beta - min(0, epsilon) (SAT = 1,
+  // SAF in [0, 1]) and E >= watts * H / 3.6e6, so every gap is shorter than this H.
+  const double slack = cost - sem.beta - std::min(0.0, sem.epsilon) + 1e-6;
+  if (slack <= 0) return 0;  // nothing cheaper exists at all
+  const double horizon = slack * in.eMaxKwh * 3.6e6 / (sem.alpha * watts);
+  const double legs = std::floor(horizon / shortest);
+  return legs > 1e6 ? -1 : static_cast<int>(legs);
 }
 
 bool stationaryLemmaHolds(const ModelInstance& in) {

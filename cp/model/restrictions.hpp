@@ -37,6 +37,14 @@ struct OrderCoverage {
 /// one direct leg.
 [[nodiscard]] bool loneMoverLemmaHolds(const ModelInstance& in);
 
+/// Lemma "lone carrier" (docs/model.md): the lone-mover conditions except that immobile agents
+/// may need carrying. Every leg then has the mover on it, so legs are sequential and no leg
+/// spans a timepoint; a plan cheaper than `cost` has every gap shorter than a horizon derived from
+/// the cost (alpha > 0 and the power of the agents every plan uses), so it makes at most
+/// floor(horizon / shortest leg) legs per gap, and that many waypoint layers per gap
+/// (cp/model/waypoints.hpp) represent it. Returns that number, or -1 if the lemma does not apply.
+[[nodiscard]] int loneCarrierWaypoints(const ModelInstance& in, double cost);
+
 /// Lemma "horizon" (docs/model.md): the cost cannot fall when a gap grows (alpha >= 0,
 /// epsilon <= 0, every failure model with a non-decreasing hazard), and the longest gap-minimal
 /// layered plan fits the horizon bound. Then the bound cuts no optimal layered plan.

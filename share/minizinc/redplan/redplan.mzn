@@ -46,16 +46,21 @@ predicate redplan_route_presence(array[int] of var bool: x, array[int] of var in
                                  array[int] of int: last);
 
 % Leg timing of gap `layer` (between layers layer and layer+1, 0-based): for every group of agents
-% making the same leg l -> l' (pos[a, layer] = l != l' = pos[a, layer + 1]),
-%   gap >= max over its mobile members of travel[agent_type[a], l, l']
-%          + (if the members arrived in more than one coalition:
-%             ceil(coalition_seconds * #coalitions + agent_seconds * |group|) else 0)
-% where a coalition is the set of members whose last move before the layer was the same leg in
-% the same gap (members that never moved are coalitions of their own). upstream != 0 selects
+% making the same leg l -> l' (pos[a, layer] = l != l' = pos[a, layer + 1]), with
+%   travel = max over its mobile members of travel[agent_type[a], l, l'] and
+%   rho    = (if the members arrived in more than one coalition:
+%             ceil(coalition_seconds * #coalitions + agent_seconds * |group|) else 0),
+% the leg departs at max(tau_layer, arrival of its last member + rho) and then travels:
+%   gap >= travel  and  tau[layer + 1] >= arrival + rho + travel for every member,
+% where a member's arrival is the time of the layer its last move ended at (layer 0 if it never
+% moved), and a coalition is the set of members whose last move before the layer was the same leg
+% in the same gap (members that never moved are coalitions of their own). upstream != 0 selects
 % MoreOrg's sum, which for these groups is the same number.
-% pos: agents x (layer + 2), agent-major; agent_type: per agent, 0-based; mobile: per agent, 0/1;
+% pos: agents x (layer + 2), agent-major; tau: the layer times 0..layer+1 (gap = tau[layer + 1] -
+% tau[layer] is the caller's); agent_type: per agent, 0-based; mobile: per agent, 0/1;
 % travel: types x locations x locations [s], row-major.
-predicate redplan_leg_timing(array[int] of var int: pos, var int: gap, int: layer, int: locations,
+predicate redplan_leg_timing(array[int] of var int: pos, var int: gap, array[int] of var int: tau,
+                             int: layer, int: locations,
                              array[int] of int: agent_type, array[int] of int: mobile,
                              array[int] of int: travel, float: coalition_seconds,
                              float: agent_seconds, int: upstream);

@@ -137,11 +137,14 @@ predicate redplan_route_presence(array[int] of var bool: x, array[int] of var in
         array[int] of int: l = array1d(last); }
   in forall (r in index_set(b)) (b[r] -> forall (k in f[r]..l[r]) (p[k + 1] = loc[r]));
 
-predicate redplan_leg_timing(array[int] of var int: pos, var int: gap, int: layer, int: locations,
+predicate redplan_leg_timing(array[int] of var int: pos, var int: gap, array[int] of var int: tau,
+                             int: layer, int: locations,
                              array[int] of int: agent_type, array[int] of int: mobile,
                              array[int] of int: travel, float: coalition_seconds,
                              float: agent_seconds, int: upstream) =
   let { int: A = length(agent_type);
+        array[int] of var int: t = array1d(tau);   % layer times 0..layer+1 at t[1..layer+2]
+        constraint assert(length(t) = layer + 2, "redplan_leg_timing: tau must hold the layer times 0..layer+1");
         int: W = layer + 2;   % positions per agent
         int: L = locations;
         array[int] of var int: p = array1d(pos);
@@ -153,6 +156,11 @@ predicate redplan_leg_timing(array[int] of var int: pos, var int: gap, int: laye
         array[1..A] of var int: key = [
           let { array[int] of var int: q = [p[(a - 1) * W + j + 1] | j in 0..layer]; }
           in redplan_last_move_key(q, layer, L, -a)
+        | a in 1..A];
+        % When agent a last arrived: the time of the layer its last move ended at (layer 0 if none).
+        array[1..A] of var int: arrived = [
+          let { array[int] of var int: q = [p[(a - 1) * W + j + 1] | j in 0..layer]; }
+          in redplan_last_arrival(q, layer, t)
         | a in 1..A]; }
   in forall (l in 0..L - 1, l2 in 0..L - 1 where l != l2) (
        let { array[1..A] of var bool: member = [p[(a - 1) * W + layer + 1] = l /\ p[(a - 1) * W + layer + 2] = l2 | a in 1..A];
@@ -165,7 +173,8 @@ predicate redplan_leg_timing(array[int] of var int: pos, var int: gap, int: laye
              constraint rho = if coalitions > 1
                               then redplan_ceil_seconds(coalition_seconds, coalitions, agent_seconds, size)
                               else 0 endif; }
-       in gap >= slowest + rho);
+       % The leg departs at max(tau_k, last member's arrival + rho), then travels.
+       in gap >= slowest /\ forall (a in 1..A) (member[a] -> t[layer + 2] >= arrived[a] + rho + slowest));
 
 % The key of the last move among positions q[1..k+1] (layers 0..k) before layer k: the move in
 % gap j (q[j+1] != q[j+2]) as (j * L + from) * L + to, latest first; `none` if it never moved.
@@ -174,6 +183,13 @@ function var int: redplan_last_move_key(array[int] of var int: q, int: k, int: L
   else let { int: j = k - 1; }
        in if q[j + 1] != q[j + 2] then (j * L + q[j + 1]) * L + q[j + 2]
           else redplan_last_move_key(q, k - 1, L, none) endif
+  endif;
+
+% The time of the layer at which the positions q[1..k+1] (layers 0..k) last changed, t[1] if never.
+function var int: redplan_last_arrival(array[int] of var int: q, int: k, array[int] of var int: t) =
+  if k = 0 then t[1]
+  else let { int: j = k - 1; }
+       in if q[j + 1] != q[j + 2] then t[j + 2] else redplan_last_arrival(q, k - 1, t) endif
   endif;
 
 % ceil(ta * c + tb * n) for integral ta, tb (the TransTerrA values) in integer arithmetic.
