@@ -82,9 +82,9 @@ TEST_CASE("solve cli: a mission the layered model covers exactly exits 0, status
   CHECK(v.code == 0);
 }
 
-TEST_CASE("solve cli: a mission with moves exits 8, status optimal-under-restriction, the restriction named") {
-  const fs::path plan = tempFile("one.json");
-  Run r = runRedplan("solve " + tiny("one-rover-one-payload.xml") + " --time-limit 30 --out " + plan.string());
+TEST_CASE("solve cli: a mission where two rovers move exits 8, status optimal-under-restriction, the restriction named") {
+  const fs::path plan = tempFile("two.json");
+  Run r = runRedplan("solve " + tiny("two-rovers-image.xml") + " --time-limit 30 --out " + plan.string());
   CHECK(r.code == 8);
   CHECK(r.out.find("status: optimal-under-restriction\n") != std::string::npos);
   CHECK(r.out.find("status: optimal\n") == std::string::npos);
@@ -95,9 +95,9 @@ TEST_CASE("solve cli: a mission with moves exits 8, status optimal-under-restric
   CHECK(j["status"] == "optimal-under-restriction");
   REQUIRE(j["restrictions"].size() >= 1);
   CHECK(j["restrictions"][0]["id"] == "one-leg-per-gap");
-  Run v = runRedplan("verify " + tiny("one-rover-one-payload.xml") + " " + plan.string());
+  Run v = runRedplan("verify " + tiny("two-rovers-image.xml") + " " + plan.string());
   CHECK(v.code == 0);
-  Run js = runRedplan("solve " + tiny("one-rover-one-payload.xml") + " --time-limit 30 --json");
+  Run js = runRedplan("solve " + tiny("two-rovers-image.xml") + " --time-limit 30 --json");
   CHECK(js.code == 8);
   const auto s = nlohmann::json::parse(js.out);
   CHECK(s["status"] == "optimal-under-restriction");
@@ -138,7 +138,8 @@ TEST_CASE("solve cli: no plan within the model's restrictions exits 9, never 'in
   CHECK(r.code == 9);
   auto j = nlohmann::json::parse(r.out);
   CHECK(j["status"] == "infeasible-under-restriction");
-  CHECK(j["restrictions"][0]["id"] == "one-leg-per-gap");
+  // One SherpaTT carries: waypoint layers were searched, up to the cap, and the bound is named.
+  CHECK(j["restrictions"][0]["id"] == "legs-per-gap");
   REQUIRE(fs::exists(plan));
   CHECK(readJson(plan)["status"] == "infeasible-under-restriction");
   CHECK(readJson(plan)["restrictions"].size() == j["restrictions"].size());

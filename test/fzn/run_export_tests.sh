@@ -23,10 +23,16 @@ command -v minizinc >/dev/null || { echo "minizinc not installed (scripts/instal
 # the answer the export must give too, unless the mission allows several timepoint orders:
 # redplan solve searches them all, the export writes one (docs/embedding.md "Limits"), so those
 # missions (PARTIAL_ORDER) are skipped.
+# Likewise redplan solve adds waypoint layers (several legs per gap) where the lone-carrier lemma
+# asks for them, and the export writes one leg per gap: missions whose optimum needs more legs
+# (SEVERAL_LEGS) are skipped; on the others the extra legs do not change the optimum, which the
+# comparison below checks.
 PARTIAL_ORDER="partial-order-visits-a partial-order-visits-b"
+SEVERAL_LEGS="ferry-three-basecamps"
 agree() {
   local name=$1 what=$2 st=$3 cost=$4 out=$5
   case " $PARTIAL_ORDER " in *" $name "*) echo "skip $name ($what): several timepoint orders, the export writes one"; return ;; esac
+  case " $SEVERAL_LEGS " in *" $name "*) echo "skip $name ($what): the optimum needs several legs per gap, the export writes one"; return ;; esac
   case "$st" in
     optimal-under-restriction) grep -q '"timepoint-order"' "$tmp/$name.json" || st=optimal ;;
     infeasible-under-restriction) grep -q '"timepoint-order"' "$tmp/$name.json" || st=infeasible ;;

@@ -90,7 +90,9 @@ TEST_CASE("enumeration: the proved optimum equals the exhaustive optimum on gene
     CHECK(cp::verifyPlan(mission, *reference.best, reference.best->options).valid());
     REQUIRE((solved.status == search::exhaustedStatus(true, solved.restrictions)));
     REQUIRE(solved.best);
-    CHECK((solved.best->options.legPolicy == cp::LegPolicy::OnePerTimepointSlot));
+    // One leg per timepoint slot unless waypoint layers were searched (lone carrier).
+    CHECK((solved.best->options.legPolicy ==
+           (solved.stats.waypoints > 0 ? cp::LegPolicy::Free : cp::LegPolicy::OnePerTimepointSlot)));
     const auto report = cp::verifyPlan(mission, *solved.best, solved.best->options);
     INFO(violations(report));
     CHECK(report.valid());

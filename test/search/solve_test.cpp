@@ -77,7 +77,8 @@ bool names(const SolveResult& r, const std::string& id) {
 }
 
 TEST_CASE("solve: solvable tiny missions end optimal under the named leg restriction, verified, under every strategy") {
-  for (std::string file : {"one-rover-one-payload.xml", "two-sites-two-payloads.xml", "two-rovers-image.xml"}) {
+  // (one-rover-one-payload has a lone carrier and is exact: see the ferry test case.)
+  for (std::string file : {"relay-three-sites.xml", "two-sites-two-payloads.xml", "two-rovers-image.xml"}) {
     auto mission = loadTiny(file);
     std::optional<double> optimum;
     for (Strategy st : kStrategies) {
@@ -127,12 +128,45 @@ TEST_CASE("solve: infeasible tiny missions say infeasible only where the model i
   }
 }
 
-TEST_CASE("solve: the ferry mission is never called infeasible (two trips in one gap are outside the model)") {
+TEST_CASE("solve: the ferry mission is optimal with three legs in one gap (issue 10, must show)") {
+  // One SherpaTT carries at most two BaseCamps: it ferries, returns and ferries again before t2.
+  // Waypoint layers deepen until the lone-carrier bound on the legs of a better plan is met.
   auto mission = loadTiny("ferry-three-basecamps.xml");
-  auto r = solve(mission, optionsFor(Strategy::Bab));
-  CHECK(names(r, "one-leg-per-gap"));
-  CHECK((r.status != SolveStatus::Infeasible));
-  CHECK((r.status != SolveStatus::Optimal));
+  for (Strategy st : kStrategies) {
+    INFO(std::string(toString(st)));
+    auto r = solve(mission, optionsFor(st));
+    REQUIRE(r.best);
+    CHECK(r.restrictions.empty());
+    CHECK((r.status == SolveStatus::Optimal));
+    CHECK(cp::verifyPlan(*mission, *r.best, r.best->options).valid());
+    int sherpaLegsBeforeT2 = 0;
+    double t2 = 0;
+    for (const auto& t : r.best->times)
+      if (t.name == "t2") t2 = t.time;
+    for (const auto& leg : r.best->legs)
+      if (!leg.carriers.empty() && leg.carriers[0] == "SherpaTT#0" && leg.arrival <= t2 + 1e-6) ++sherpaLegsBeforeT2;
+    CHECK(sherpaLegsBeforeT2 == 3);  // there, back, there
+    CHECK(r.stats.waypoints >= 3);
+  }
+  // One leg per gap finds nothing, and that is named, never called infeasible.
+  PlannerOptions one = optionsFor(Strategy::Bab);
+  one.model.waypoints = 0;
+  auto r0 = solve(mission, one);
+  CHECK_FALSE(r0.best);
+  CHECK(names(r0, "one-leg-per-gap"));
+  CHECK((r0.status == SolveStatus::InfeasibleUnderRestriction));
+  // The same lemma on the one-payload mission: one trip is the optimum, now proved for the mission.
+  auto single = solve(loadTiny("one-rover-one-payload.xml"), optionsFor(Strategy::Bab));
+  REQUIRE(single.best);
+  CHECK((single.status == SolveStatus::Optimal));
+  CHECK(cp::verifyPlan(*loadTiny("one-rover-one-payload.xml"), *single.best, single.best->options).valid());
+  // Too few waypoints allowed to meet the bound: the plan is found, the answer stays restricted.
+  PlannerOptions capped = optionsFor(Strategy::Bab);
+  capped.model.maxWaypoints = 3;
+  auto r3 = solve(mission, capped);
+  REQUIRE(r3.best);
+  CHECK(names(r3, "legs-per-gap"));
+  CHECK((r3.status == SolveStatus::OptimalUnderRestriction));
 }
 
 TEST_CASE("solve: DFS and a short limit give verified plans reported as feasible") {
