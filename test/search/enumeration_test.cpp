@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Issue 5: on generated tiny missions (fixed seeds) the optimum search::solve proves equals the
 // optimum of an exhaustive enumeration that shares no code with the Gecode model
-// (exhaustive_enumerator.hpp), under the restriction the solver documents (docs/design/model.md).
+// (exhaustive_enumerator.hpp), under the restriction the solver documents (docs/design/model.md):
+// equal while the solver works under one leg per gap, no worse once it covers more.
 // Issue 6: the same optimum with every transport flow check (model.flow-check off, leaves, lp).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -17,6 +19,7 @@
 #include "exhaustive_enumerator.hpp"
 #include "search/solve.hpp"
 #include "tiny_mission_generator.hpp"
+#include "test/violations.hpp"
 
 using namespace redplan;
 
@@ -26,10 +29,17 @@ namespace {
 constexpr std::uint32_t kFirstSeed = 1;
 constexpr std::uint32_t kMissions = 30;
 
-std::string violations(const cp::VerificationReport& r) {
-  std::string all;
-  for (const auto& v : r.violations) all += std::string(cp::toString(v.kind)) + ": " + v.message + "\n";
-  return all;
+/// Did the run search only one leg per agent and gap (the enumerator's own restriction)?
+bool oneLegPerGap(const search::SolveResult& r) {
+  return std::any_of(r.restrictions.begin(), r.restrictions.end(), [](const cp::SearchRestriction& x) { return x.id == "one-leg-per-gap"; });
+}
+
+/// A run within the one-leg restriction finds the layered optimum; one that covers more plans
+/// (issue 10: several legs per gap) finds it or better (exact_enumeration_test.cpp compares those
+/// with the unrestricted enumeration).
+void matchesLayered(const search::SolveResult& r, double cost, double layered) {
+  if (oneLegPerGap(r)) CHECK(std::abs(cost - layered) <= 1e-4);
+  else CHECK(cost <= layered + 1e-4);
 }
 
 }  // namespace
@@ -75,12 +85,17 @@ TEST_CASE("enumeration: the proved optimum equals the exhaustive optimum on gene
                (solved.best ? std::to_string(solved.best->cost.cost) : std::string(search::toString(solved.status))) + "\n";
     if (!reference.optimum) {
       ++infeasible;
-      // The enumerator covers one leg per slot only: the solver must not claim more than that.
-      CHECK((solved.status == search::exhaustedStatus(false, solved.restrictions)));
-      CHECK_FALSE(solved.best);
-      for (const auto& [name, other] : others) {
-        INFO("flow-check ", std::string(name));
-        CHECK((other.status == search::exhaustedStatus(false, other.restrictions)));
+      // The enumerator covers one leg per slot only: a search within that restriction finds no
+      // plan either; one that covers more may find a multi-leg plan (checked by the verifier).
+      std::vector<const search::SolveResult*> runs = {&solved};
+      for (const auto& [name, other] : others) runs.push_back(&other);
+      for (const auto* run : runs) {
+        if (oneLegPerGap(*run)) {
+          CHECK((run->status == search::exhaustedStatus(false, run->restrictions)));
+          CHECK_FALSE(run->best);
+        } else if (run->best) {
+          CHECK(cp::verifyPlan(mission, *run->best, run->best->options).valid());
+        }
       }
       continue;
     }
@@ -94,18 +109,18 @@ TEST_CASE("enumeration: the proved optimum equals the exhaustive optimum on gene
     CHECK((solved.best->options.legPolicy ==
            (solved.stats.waypoints > 0 ? cp::LegPolicy::Free : cp::LegPolicy::OnePerTimepointSlot)));
     const auto report = cp::verifyPlan(mission, *solved.best, solved.best->options);
-    INFO(violations(report));
+    INFO(test::violationText(report));
     CHECK(report.valid());
-    CHECK(std::abs(report.score.cost - *reference.optimum) <= 1e-4);
-    CHECK(std::abs(solved.best->cost.cost - *reference.optimum) <= 1e-4);
+    CHECK(std::abs(solved.best->cost.cost - report.score.cost) <= 1e-4);
+    matchesLayered(solved, report.score.cost, *reference.optimum);
     for (const auto& [name, other] : others) {
       INFO("flow-check ", std::string(name));
       REQUIRE((other.status == search::exhaustedStatus(true, other.restrictions)));
       REQUIRE(other.best);
       const auto otherReport = cp::verifyPlan(mission, *other.best, other.best->options);
-      INFO(violations(otherReport));
+      INFO(test::violationText(otherReport));
       CHECK(otherReport.valid());
-      CHECK(std::abs(otherReport.score.cost - *reference.optimum) <= 1e-4);
+      matchesLayered(other, otherReport.score.cost, *reference.optimum);
     }
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -15,6 +15,8 @@
 #include "cp/mission/mission_reader.hpp"
 #include "cp/plan/verifier.hpp"
 #include "search/solve.hpp"
+#include "test/corpus.hpp"
+#include "test/violations.hpp"
 #include "test_paths.hpp"
 
 using namespace redplan;
@@ -50,9 +52,7 @@ void checkMission(const std::filesystem::path& file, bool solvable) {
     }
     REQUIRE(r.best);
     const auto report = cp::verifyPlan(*mission, *r.best, r.best->options);
-    std::string all;
-    for (const auto& v : report.violations) all += std::string(cp::toString(v.kind)) + ": " + v.message + "\n";
-    INFO(all);
+    INFO(test::violationText(report));
     CHECK(report.valid());
   }
 }
@@ -81,10 +81,7 @@ TEST_CASE("flow check: carriers-too-few has no plan within the model's restricti
 }
 
 TEST_CASE("flow check: corpus missions that force payload transport") {
-  if (!test::corpusAvailable()) {
-    MESSAGE("SKIPPED: corpus not found at " << test::kCorpusDir);
-    return;
-  }
+  REDPLAN_SKIP_WITHOUT_CORPUS();
   const auto dir = test::kCorpusDir / "templ" / "test" / "data" / "scenarios";
   for (const char* m : {"3.xml", "3_test-immobile-10.xml", "3_test-one-immobile.xml", "3_test-one-immobile-complete.xml",
                         "4.xml", "5.xml"})

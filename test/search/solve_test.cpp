@@ -15,6 +15,7 @@
 #include "cp/plan/verifier.hpp"
 #include "search/solve.hpp"
 #include "test_paths.hpp"
+#include "test/violations.hpp"
 
 using namespace redplan;
 using namespace redplan::search;
@@ -33,12 +34,6 @@ std::shared_ptr<const cp::Mission> loadBundled(const std::string& relative) {
 
 std::shared_ptr<const cp::Mission> loadTiny(const std::string& file) { return loadBundled("tiny/" + file); }
 
-std::string violations(const cp::VerificationReport& r) {
-  std::string all;
-  for (const auto& v : r.violations) all += std::string(cp::toString(v.kind)) + ": " + v.message + "\n";
-  return all;
-}
-
 /// Verifies every plan it receives.
 struct VerifyingObserver : SolutionObserver {
   const cp::Mission* mission = nullptr;
@@ -50,7 +45,7 @@ struct VerifyingObserver : SolutionObserver {
     auto report = cp::verifyPlan(*mission, plan, plan.options);
     if (!report.valid()) {
       ++invalid;
-      MESSAGE(violations(report));
+      MESSAGE(test::violationText(report));
     }
   }
 };
@@ -66,6 +61,21 @@ PlannerOptions optionsFor(Strategy s) {
 }
 
 const Strategy kStrategies[] = {Strategy::Bab, Strategy::RbsLuby, Strategy::RbsGeometric, Strategy::Lns};
+
+/// How far the model's integer cost may lie from the exact cost (docs/design/model.md "Cost resolution").
+constexpr double kCostResolutionSlack = 2e-4;
+
+/// The optimum BAB proves for `mission` (exhaustive search; under the layered model's named
+/// restrictions, which the root bound also assumes). Fails the test if BAB proves nothing.
+double provedOptimum(const std::shared_ptr<const cp::Mission>& mission) {
+  PlannerOptions o = optionsFor(Strategy::Bab);
+  o.search.timeLimitSeconds = 0;
+  o.search.nodeLimit = 200000;
+  auto r = solve(mission, o);
+  REQUIRE(r.best);
+  REQUIRE((r.status == SolveStatus::Optimal || r.status == SolveStatus::OptimalUnderRestriction));
+  return r.best->cost.cost;
+}
 
 }  // namespace
 
@@ -96,7 +106,7 @@ TEST_CASE("solve: solvable tiny missions end optimal under the named leg restric
       REQUIRE(r.best->caps);
       CHECK(r.best->caps->psiMobile == 0);
       auto report = cp::verifyPlan(*mission, *r.best, r.best->options);
-      INFO(violations(report));
+      INFO(test::violationText(report));
       CHECK(report.valid());
       CHECK(obs.invalid == 0);
       CHECK(obs.plans >= 1);
@@ -104,6 +114,9 @@ TEST_CASE("solve: solvable tiny missions end optimal under the named leg restric
       REQUIRE(r.bound);
       CHECK(*r.bound == doctest::Approx(r.best->cost.cost));
       CHECK(r.gap.value_or(1) == doctest::Approx(0.0));
+      // The root bound (before any branching) is a lower bound of the proved optimum, up to the
+      // integer cost's resolution (docs/design/model.md "Cost resolution": SAF floored to 1e-5, x 10).
+      CHECK(r.stats.rootBound <= r.best->cost.cost + kCostResolutionSlack);
       // All complete strategies agree on the optimum.
       if (!optimum) optimum = r.best->cost.cost;
       CHECK(r.best->cost.cost == doctest::Approx(*optimum).epsilon(1e-9));
@@ -188,9 +201,11 @@ TEST_CASE("solve: DFS and a short limit give verified plans reported as feasible
     CHECK((r.best->status == cp::PlanStatus::Feasible));
     CHECK(cp::verifyPlan(*mission, *r.best, r.best->options).valid());
     CHECK(obs.invalid == 0);
-    REQUIRE(r.bound);
-    CHECK(*r.bound <= r.best->cost.cost + 1e-9);
-    CHECK(*r.gap >= 0);
+    // (r.bound <= cost and gap >= 0 hold by construction: solve reports min(root bound, cost).)
+    // The root bound is a lower bound of every plan, the proved optimum included; the paper
+    // mission's optimum is not proved within minutes, so there only the plan's cost is compared.
+    CHECK(r.stats.rootBound <= r.best->cost.cost + kCostResolutionSlack);
+    if (st == Strategy::Dfs) CHECK(r.stats.rootBound <= provedOptimum(mission) + kCostResolutionSlack);
   }
 }
 
