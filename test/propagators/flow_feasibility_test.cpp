@@ -10,6 +10,7 @@
 #include "propagators/argument_error.hpp"
 #include "propagators/flow_feasibility.hpp"
 #include "propagators/nogood_store.hpp"
+#include "spec_checkers.hpp"
 
 using namespace redplan;
 using namespace redplan::propagators;
@@ -44,7 +45,7 @@ bool checker(const Layout& lay, const std::vector<int>& a) {
   const auto mv = static_cast<std::ptrdiff_t>(lay.mobileVars()), iv = static_cast<std::ptrdiff_t>(lay.immobileVars());
   std::vector<int> mobile(a.begin(), a.begin() + mv), immobile(a.begin() + mv, a.begin() + mv + iv),
       assigned(a.begin() + mv + iv, a.end());
-  return immobileRoutesCarried(lay.data, mobile, immobile, assigned);
+  return redplan::test::spec::immobileAgentsCarried(lay.data, mobile, immobile, assigned);
 }
 
 void post(CheckSpace& s, const Layout& lay, FlowCheckMode mode, const std::shared_ptr<NogoodStore>& store) {
@@ -175,7 +176,7 @@ TEST_SUITE("propagators") {
     const auto f = solveTransportFlow(lay.data, legCapacities(lay.data, mobile), w, false);
     REQUIRE(f.status == flow::FlowStatus::Optimal);
     REQUIRE(f.routes.size() == 6);
-    CHECK(immobileRoutesCarried(lay.data, mobile, f.routes, {1, 1}));
+    CHECK(redplan::test::spec::immobileAgentsCarried(lay.data, mobile, f.routes, {1, 1}));
   }
 
   TEST_CASE("flow feasibility: misuse is an ArgumentError") {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "propagators/composition_support.hpp"
+#include "propagators/flow_feasibility.hpp"
 #include "propagators/leg_timing.hpp"
 #include "propagators/reliability_bound.hpp"
 #include "propagators/route_presence.hpp"
@@ -20,6 +21,7 @@
 
 namespace redplan::test::spec {
 
+using propagators::FlowCheckData;
 using propagators::LegTimingData;
 using propagators::LinearRow;
 using propagators::PresenceData;
@@ -145,6 +147,40 @@ inline int scaledEnergy(double scale, const std::vector<double>& power, const st
   double watts = 0;
   for (std::size_t a = 0; a < power.size(); ++a) watts += used[a] == 1 ? power[a] : 0.0;
   return static_cast<int>(std::floor(scale * watts * h + 1e-7));
+}
+
+
+/// §3.2 and §3.4 for the transport flow check: every immobile agent starts where it starts, stays
+/// at a requirement's location over the layers of every requirement it is assigned to, and on
+/// every leg (gap k, l -> l') the immobile agents making it need (demand, at least 1 each) no more
+/// than the mobile agents making it carry, in total and per limit class. Positions are row-major
+/// (agent x layer); `assigned` follows data.boolAgent.
+inline bool immobileAgentsCarried(const FlowCheckData& d, const std::vector<int>& mobile,
+                                  const std::vector<int>& immobile, const std::vector<int>& assigned) {
+  const int K = d.layers;
+  auto at = [K](const std::vector<int>& pos, int agent, int k) { return pos[agent * K + k]; };
+  for (int i = 0; i < d.immobileCount(); ++i)
+    if (at(immobile, i, 0) != d.immobileStart[i]) return false;
+  for (std::size_t j = 0; j < assigned.size(); ++j)
+    for (int k = d.boolFirst[j]; assigned[j] == 1 && k <= d.boolLast[j]; ++k)
+      if (at(immobile, d.boolAgent[j], k) != d.boolLocation[j]) return false;
+  for (int k = 0; k + 1 < K; ++k)
+    for (int l = 0; l < d.locations; ++l)
+      for (int l2 = 0; l2 < d.locations; ++l2) {
+        if (l == l2) continue;
+        auto onLeg = [&](const std::vector<int>& pos, int agent) { return at(pos, agent, k) == l && at(pos, agent, k + 1) == l2; };
+        int need = 0, capacity = 0;
+        for (int i = 0; i < d.immobileCount(); ++i) need += onLeg(immobile, i) ? std::max(1, d.immobileSize[i]) : 0;
+        for (int m = 0; m < d.mobileCount(); ++m) capacity += onLeg(mobile, m) ? d.mobileCapacity[m] : 0;
+        if (need > capacity) return false;
+        for (int c = 0; c < d.classes; ++c) {
+          int items = 0, limit = 0;
+          for (int i = 0; i < d.immobileCount(); ++i) items += onLeg(immobile, i) && d.immobileClass[i] == c ? 1 : 0;
+          for (int m = 0; m < d.mobileCount(); ++m) limit += onLeg(mobile, m) ? d.mobileClassCapacity[c][m] : 0;
+          if (items > limit) return false;
+        }
+      }
+  return true;
 }
 
 }  // namespace redplan::test::spec

@@ -14,6 +14,7 @@
 
 #include "propagators/flow_feasibility.hpp"
 #include "search/branchers/flow_route_brancher.hpp"
+#include "test/propagators/spec_checkers.hpp"
 
 using namespace redplan;
 
@@ -84,7 +85,7 @@ TEST_CASE("flow route brancher: enumerates every assignment exactly once, first 
     // Stay-first would give {0,0,0, 0,0,0}; the flow moves one payload with each carrier.
     CHECK(first[2] == 1);
     CHECK(first[5] == 1);
-    CHECK(propagators::immobileRoutesCarried(*data(), carriers, first, {1, 1}));
+    CHECK(redplan::test::spec::immobileAgentsCarried(*data(), carriers, first, {1, 1}));
   }
 }
 
