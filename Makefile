@@ -24,8 +24,9 @@ run: build
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
-# Each fuzzer (mission reader, OWL reader) for >= 1 000 000 executions; long (tens of minutes on
-# the 2-core box), so not part of `make test` (which fuzzes 60 s each).
+# Each fuzzer (mission reader, OWL reader) for >= 1 000 000 executions; long (on the loaded 2-core
+# box under nice: 28 min for the mission reader, hours for the OWL reader at about 100 inputs/s;
+# benchmarks/results/fuzz-long.md), so not part of `make test` (which fuzzes 60 s each).
 fuzz-long: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS) --target fuzz-long
 

@@ -129,6 +129,7 @@ TEST_SUITE("propagators") {
     for (int i = 0; i < 4; ++i) f.push_back(ReliabilityFactor{{1}, 1, 0, 0.05, 0, 0, 1, ""});
     f.push_back(ReliabilityFactor{{2}, 1, 0, 0.05, 0, 0, 1, "Camera"});
     CHECK(reliabilityOf(f, {1}, 0, 1) == doctest::Approx(0.81247).epsilon(1e-4));
+    CHECK(spec::reliability(f, {1}, 0, 1) == doctest::Approx(0.81247).epsilon(1e-4));  // the checker too
     CHECK(rsub(2, 1, 0.9) == 0.0);
   }
 
