@@ -7,7 +7,6 @@
 // corpus.
 #include <doctest/doctest.h>
 
-#include <sys/wait.h>
 
 #include <chrono>
 #include <cstdio>
@@ -25,7 +24,6 @@
 
 namespace fs = std::filesystem;
 using redplan::test::kCorpusDir;
-using redplan::test::kRedplanExe;
 
 namespace {
 

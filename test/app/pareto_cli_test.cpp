@@ -21,7 +21,6 @@
 namespace fs = std::filesystem;
 using nlohmann::json;
 using redplan::test::kMissionsDir;
-using redplan::test::kRedplanExe;
 
 namespace {
 

@@ -19,7 +19,6 @@
 
 namespace fs = std::filesystem;
 using redplan::test::kMissionsDir;
-using redplan::test::kRedplanExe;
 using redplan::test::kSourceDir;
 
 namespace {
