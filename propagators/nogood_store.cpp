@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "propagators/argument_error.hpp"
+
 namespace redplan::propagators {
 
 using namespace Gecode;
@@ -126,6 +128,15 @@ ExecStatus NogoodCheck::post(Home home, ViewArray<IntView>& ints, ViewArray<Bool
 }
 
 void nogoodCheck(Home home, const IntVarArgs& ints, const BoolVarArgs& bools, std::shared_ptr<NogoodStore> store) {
+  if (!store) throw ArgumentError("nogoodCheck", "no nogood store");
+  // Nogoods already stored must index these arrays (later ones are the caller's duty: the store
+  // does not know the arrays; the flow check learns only over the arrays it posts with).
+  store->forEach([&](const std::vector<NogoodLiteral>& ng) {
+    for (const auto& l : ng)
+      if (l.var < 0 || l.var >= (l.isBool ? bools.size() : ints.size()))
+        throw ArgumentError("nogoodCheck", "a stored nogood names a variable outside the arrays");
+    return true;
+  });
   GECODE_POST;
   ViewArray<IntView> x(home, ints);
   ViewArray<BoolView> b(home, bools);

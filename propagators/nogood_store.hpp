@@ -89,6 +89,8 @@ class NogoodCheck : public Gecode::Propagator {
 };
 
 /// Post the nogood check of `store` over ints and bools (literal indices refer to these arrays).
+/// Throws ArgumentError without a store or when a stored nogood indexes outside the arrays;
+/// nogoods added later must index them too.
 void nogoodCheck(Gecode::Home home, const Gecode::IntVarArgs& ints, const Gecode::BoolVarArgs& bools,
                  std::shared_ptr<NogoodStore> store);
 

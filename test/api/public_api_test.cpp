@@ -161,6 +161,42 @@ TEST_SUITE("api") {
     CHECK(keptPlan.cost.cost >= freePlan.cost.cost - 1e-9);
   }
 
+  TEST_CASE("propagators.hpp: a post function works on a host's own variables and refuses misuse by name") {
+    struct Vars : Gecode::Space {
+      Gecode::IntVarArray x;
+      Vars() : x(*this, 2, 0, 2) {}
+      Vars(Vars& o) : Gecode::Space(o) { x.update(*this, o.x); }
+      Gecode::Space* copy() override { return new Vars(*this); }
+    };
+    namespace rp = redplan::propagators;
+    // The nogood "x0 = 1 and x1 = 2": once x0 = 1, x1 = 2 is pruned.
+    auto store = std::make_shared<rp::NogoodStore>();
+    REQUIRE(store->add({{false, 0, true, 1}, {false, 1, true, 2}}));
+    Vars s;
+    rp::nogoodCheck(s, Gecode::IntVarArgs(s.x), Gecode::BoolVarArgs(), store);
+    Gecode::rel(s, s.x[0], Gecode::IRT_EQ, 1);
+    REQUIRE(s.status() != Gecode::SS_FAILED);
+    CHECK(s.x[1].max() == 1);
+    // Misuse: a typed error that names the post function, nothing posted.
+    auto message = [](auto post) -> std::string {
+      try {
+        post();
+      } catch (const rp::ArgumentError& e) {
+        return e.what();
+      }
+      return "no ArgumentError";
+    };
+    Vars t;
+    CHECK(message([&] { rp::nogoodCheck(t, Gecode::IntVarArgs(t.x), Gecode::BoolVarArgs(), nullptr); })
+              .rfind("nogoodCheck: ", 0) == 0);
+    auto wide = std::make_shared<rp::NogoodStore>();
+    REQUIRE(wide->add({{false, 5, true, 0}}));  // names x5 of a 2-variable array
+    CHECK(message([&] { rp::nogoodCheck(t, Gecode::IntVarArgs(t.x), Gecode::BoolVarArgs(), wide); })
+              .rfind("nogoodCheck: ", 0) == 0);
+    CHECK(message([&] { rp::legTiming(t, Gecode::IntVarArgs(t.x), t.x[0], rp::LegTimingData{}); })
+              .rfind("legTiming: ", 0) == 0);
+  }
+
   TEST_CASE("bad input is a diagnostic, not an exception") {
     redplan::LoadRequest request;
     request.mission = redplan::test::kMissionsDir / "no-such-mission.xml";
