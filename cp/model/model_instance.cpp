@@ -10,6 +10,10 @@
 
 namespace redplan::cp {
 
+namespace {
+constexpr int kUnreachable = std::numeric_limits<int>::max() / 4;  // travelSeconds' clamp (~2^29 s)
+}  // namespace
+
 int ModelInstance::layerOf(int timepoint) const {
   for (std::size_t k = 0; k < layerOrder.size(); ++k)
     if (layerOrder[k] == timepoint) return static_cast<int>(k);
@@ -19,10 +23,10 @@ int ModelInstance::layerOf(int timepoint) const {
 int ModelInstance::travelSeconds(int type, int a, int b) const {
   if (a == b) return 0;
   const auto& t = types[static_cast<std::size_t>(type)];
-  if (!t.mobile || t.velocity <= 0) return std::numeric_limits<int>::max() / 4;
+  if (!t.mobile || t.velocity <= 0) return kUnreachable;
   const double s = distance[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] / t.velocity;
   // Round up: a plan must never be faster than distance / v (the verifier's tolerance is 1e-6 s).
-  return static_cast<int>(std::min(std::ceil(s - 1e-9), static_cast<double>(std::numeric_limits<int>::max() / 4)));
+  return static_cast<int>(std::min(std::ceil(s - 1e-9), static_cast<double>(kUnreachable)));
 }
 
 int ModelInstance::slowestCrossingSeconds() const {
@@ -129,6 +133,10 @@ std::shared_ptr<const ModelInstance> finalizeInstance(ModelInstance in) {
     for (const auto& d : in.durations) h += std::max(0LL, d.min);
     in.horizonMax = static_cast<int>(std::min(h + 1.0, 2.0e9));
   }
+  // travelSeconds() clamps an impossible or absurd crossing (velocity ~0) to kUnreachable; no gap
+  // may hold one, or a plan with a clamped leg would come out shorter than the verifier's travel
+  // time. A horizon that large (17 years) is then named as a restriction (horizon-cap).
+  in.horizonMax = std::min(in.horizonMax, kUnreachable - 1);
   if (in.eMaxKwh <= 0) {
     double watts = 0.0;
     for (const auto& a : in.agents) watts += in.types[static_cast<std::size_t>(a.type)].powerWatts;
