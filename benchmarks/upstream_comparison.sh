@@ -55,8 +55,9 @@ for runDir in "$samples"/*/; do
   set -e
   rstatus=$(jq -r '.status' "$tmp/$run-solve.json" 2>/dev/null || echo "exit$src")
   rbound=$(jq -r '.bound // "" | tostring' "$tmp/$run-solve.json" 2>/dev/null || echo "")
-  if [[ "$rstatus" == infeasible ]]; then
-    # proved: no plan exists under these options, so every upstream plan must be invalid
+  if [[ "$rstatus" == infeasible || "$rstatus" == infeasible-under-restriction ]]; then
+    # no plan: proved for the mission (infeasible), or among the plans the named restrictions
+    # leave (then an upstream plan outside them may be valid; the row says which)
     rvalid=n/a; rcost=""; rsat=""; rsaf=""; re=""; emax=""
   elif [[ -f "$rplan" ]]; then
     if "$exe" verify -q --upstream-compatible "$mission" "$rplan" >/dev/null 2>&1; then rvalid=yes; else rvalid=no; fi
@@ -78,6 +79,8 @@ for runDir in "$samples"/*/; do
     le=""
     if [[ "$rstatus" == infeasible ]]; then
       le="n/a (proved infeasible)"
+    elif [[ "$rstatus" == infeasible-under-restriction ]]; then
+      le="n/a (no plan within redplan's restrictions)"
     elif [[ -n "$rcost" && "$rvalid" == yes ]]; then
       le=$(jq -n --argjson r "$rcost" --argjson u "$ucost" 'if $r <= $u + 1e-9 then "yes" else "no" end' -r)
     else
