@@ -97,7 +97,9 @@ LegTiming::LegTiming(Home home, ViewArray<IntView>& pos, IntView gap, ViewArray<
     : Propagator(home), pos_(pos), gap_(gap), tau_(tau), data_(std::move(data)) {
   pos_.subscribe(home, *this, Int::PC_INT_DOM);
   gap_.subscribe(home, *this, Int::PC_INT_BND);
-  tau_.subscribe(home, *this, Int::PC_INT_BND);
+  // The layer times are read, not subscribed to: a propagator per gap woken by every time change
+  // cost 1.6x the nodes per second on the paper mission. Once the positions are fixed the time
+  // rule becomes plain linear constraints (propagate), so nothing is lost at the leaves.
   home.notice(*this, AP_DISPOSE);
 }
 
@@ -116,14 +118,12 @@ PropCost LegTiming::cost(const Space&, const ModEventDelta&) const {
 void LegTiming::reschedule(Space& home) {
   pos_.reschedule(home, *this, Int::PC_INT_DOM);
   gap_.reschedule(home, *this, Int::PC_INT_BND);
-  tau_.reschedule(home, *this, Int::PC_INT_BND);
 }
 
 std::size_t LegTiming::dispose(Space& home) {
   home.ignore(*this, AP_DISPOSE);
   pos_.cancel(home, *this, Int::PC_INT_DOM);
   gap_.cancel(home, *this, Int::PC_INT_BND);
-  tau_.cancel(home, *this, Int::PC_INT_BND);
   data_.~shared_ptr();
   (void)Propagator::dispose(home);
   return sizeof(*this);
@@ -140,6 +140,7 @@ ExecStatus LegTiming::propagate(Space& home, const ModEventDelta&) {
   std::map<int, std::vector<long long>> keys;
   std::map<int, int> travel, arrived;  // leg -> slowest certain mobile member, latest arrival layer
   const bool withTimes = tau_.size() == width;
+  std::vector<std::pair<int, int>> timeRules;  // tau_{k+1} - tau_alpha >= c, per leg with rho
   bool allFixed = true;
   for (int a = 0; a < n; ++a) {
     IntView& p0 = view(a, k);
@@ -176,6 +177,7 @@ ExecStatus LegTiming::propagate(Space& home, const ModEventDelta&) {
       // More members only add coalitions and arrive no earlier, so this bound stays valid.
       IntView& from = tau_[arrived[leg]];
       IntView& next = tau_[k + 1];
+      timeRules.push_back({arrived[leg], static_cast<int>(rho + tt)});
       if (from.min() + rho + tt > Int::Limits::max) return ES_FAILED;
       GECODE_ME_CHECK(next.gq(home, static_cast<int>(from.min() + rho + tt)));
       GECODE_ME_CHECK(from.lq(home, static_cast<int>(next.max() - rho - tt)));
@@ -199,10 +201,16 @@ ExecStatus LegTiming::propagate(Space& home, const ModEventDelta&) {
     }
     for (int i = 0; i < nd; ++i) GECODE_ME_CHECK(p1.nq(home, drop[i]));
   }
-  // With layer times the bounds above follow tau_alpha, which may still move.
-  bool timesFixed = true;
-  for (int j = 0; j < tau_.size() && timesFixed; ++j) timesFixed = tau_[j].assigned();
-  if (allFixed && timesFixed) return home.ES_SUBSUMED(*this);
+  if (allFixed) {
+    // The legs are known: their time rules stay as linear constraints on the layer times.
+    for (const auto& [alpha, c] : timeRules) {
+      IntVarArgs x;
+      x << IntVar(tau_[k + 1].varimp()) << IntVar(tau_[alpha].varimp());
+      linear(home, IntArgs({1, -1}), x, IRT_GQ, c);
+      if (home.failed()) return ES_FAILED;
+    }
+    return home.ES_SUBSUMED(*this);
+  }
   return ES_NOFIX;
 }
 
