@@ -147,7 +147,11 @@ int loneCarrierWaypoints(const ModelInstance& in, double cost) {
   if (watts <= 0 || in.eMaxKwh <= 0) return -1;
   // A plan cheaper than `cost` has alpha E / E_max < cost - beta - min(0, epsilon) (SAT = 1,
   // SAF in [0, 1]) and E >= watts * H / 3.6e6, so every gap is shorter than this H.
-  const double slack = cost - sem.beta - std::min(0.0, sem.epsilon) + 1e-6;
+  // The search compares integer costs: SAF enters as floor(K SAF) times a rounded weight, so a
+  // plan the search counts as cheaper may be up to half a weight unit per SAF step dearer in real
+  // terms; the slack covers that and the energy term's floor.
+  const double rounding = (0.5 * in.options.safetyResolution + 2.0) / std::max(1, in.options.costResolution);
+  const double slack = cost - sem.beta - std::min(0.0, sem.epsilon) + rounding;
   if (slack <= 0) return 0;  // nothing cheaper exists at all
   const double horizon = slack * in.eMaxKwh * 3.6e6 / (sem.alpha * watts);
   const double legs = std::floor(horizon / shortest);

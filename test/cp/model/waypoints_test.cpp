@@ -64,7 +64,9 @@ TEST_CASE("waypoints: the lone-carrier bound is floor(H_bound / shortest crossin
   REQUIRE(velocity > 0);
   for (double cost : {-108.417291, -108.9, -109.5}) {
     CAPTURE(cost);
-    const double h = (cost - sem.beta - std::min(0.0, sem.epsilon) + 1e-6) * in->eMaxKwh * 3.6e6 / (sem.alpha * watts);
+    // The integer cost's rounding: half a SAF weight unit per step, plus the energy floor.
+    const double rounding = (0.5 * in->options.safetyResolution + 2.0) / in->options.costResolution;
+    const double h = (cost - sem.beta - std::min(0.0, sem.epsilon) + rounding) * in->eMaxKwh * 3.6e6 / (sem.alpha * watts);
     CHECK(loneCarrierWaypoints(*in, cost) == static_cast<int>(std::floor(h / (1000.0 / velocity))));
   }
   CHECK(loneCarrierWaypoints(*in, -120.0) == 0);  // below -110 nothing is cheaper
