@@ -201,12 +201,15 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
   std::optional<double> openBound;  // smallest root bound of an order whose search did not finish
   const auto runStart = Clock::now();
   // One round: every order's model with `perGap` waypoint layers, sharing the incumbent `best`.
+  std::vector<std::shared_ptr<const cp::ModelInstance>> searched;  // the last round's instances
   auto round = [&](int perGap) {
     complete = true;
     openBound.reset();
+    searched.clear();
     std::vector<OrderRun> runs;
     for (const auto& base : instances) {
       const auto inst = cp::withWaypoints(base, perGap);
+      searched.push_back(inst);
       OrderRun run;
       run.root = std::make_unique<cp::MissionModel>(inst);
       postMissionBranching(*run.root, options.search, options.seed);
@@ -311,20 +314,16 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
                                "move between two layers are charged rho as one group",
                                waypoints + 1, waypoints);
     }
-    if (waypoints > 0) {
-      const bool horizonNamed = std::any_of(rs.begin(), rs.end(), [](const cp::SearchRestriction& r) { return r.id == "horizon-cap"; });
-      for (const auto& base : instances) {
-        const auto inst = cp::withWaypoints(base, waypoints);
-        if (!horizonNamed && !cp::horizonLemmaHolds(*inst)) {
-          rs.push_back({"horizon-cap", fmt::format("every timepoint at most {} s (the model's horizon bound, not proved "
-                                                   "to keep an optimal plan here)", inst->horizonMax)});
+    // The waypoint models have more layers, so their horizon bound is checked on them.
+    const bool horizonNamed = std::any_of(rs.begin(), rs.end(), [](const cp::SearchRestriction& r) { return r.id == "horizon-cap"; });
+    if (waypoints > 0 && !horizonNamed)
+      for (const auto& inst : searched)
+        if (!cp::horizonLemmaHolds(*inst)) {
+          rs.push_back(cp::horizonRestriction(*inst));
           break;
         }
-      }
-    }
   }
-  result.stats.modelSeconds = std::chrono::duration<double>(Clock::now() - t0).count() -
-                              std::chrono::duration<double>(Clock::now() - runStart).count();
+  result.stats.modelSeconds = std::chrono::duration<double>(runStart - t0).count();
   if (!anyRoot && !best) {
     result.status = exhaustedStatus(false, result.restrictions);
     return result;

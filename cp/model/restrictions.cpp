@@ -188,6 +188,12 @@ bool horizonLemmaHolds(const ModelInstance& in) {
   return longest <= static_cast<double>(in.horizonMax);
 }
 
+SearchRestriction horizonRestriction(const ModelInstance& in) {
+  return {"horizon-cap", fmt::format("every timepoint at most {} s (the model's horizon bound, not proved to keep an "
+                                     "optimal plan for these weights, failure models or this bound)",
+                                     in.horizonMax)};
+}
+
 std::vector<SearchRestriction> searchRestrictions(const ModelInstance& in, OrderCoverage coverage) {
   std::vector<SearchRestriction> out;
   const TimepointOrder order = timepointOrderOf(in);
@@ -223,12 +229,7 @@ std::vector<SearchRestriction> searchRestrictions(const ModelInstance& in, Order
                    "at most one leg per agent between consecutive timepoints: no leg spans a timepoint, and the "
                    "agents making the same move between two timepoints are charged rho as one group"});
   }
-  if (!horizonLemmaHolds(in)) {
-    out.push_back({"horizon-cap", fmt::format("every timepoint at most {} s (the model's horizon bound, not proved "
-                                              "to keep an optimal plan for these weights, failure models or this "
-                                              "bound)",
-                                              in.horizonMax)});
-  }
+  if (!horizonLemmaHolds(in)) out.push_back(horizonRestriction(in));
   for (const auto& r : in.requirements)
     if (r.compositionsTruncated) {
       out.push_back({"composition-enumeration",

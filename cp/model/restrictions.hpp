@@ -45,6 +45,9 @@ struct OrderCoverage {
 /// (cp/model/waypoints.hpp) represent it. Returns that number, or -1 if the lemma does not apply.
 [[nodiscard]] int loneCarrierWaypoints(const ModelInstance& in, double cost);
 
+/// The `horizon-cap` entry for `in` (named where horizonLemmaHolds fails).
+[[nodiscard]] SearchRestriction horizonRestriction(const ModelInstance& in);
+
 /// Lemma "horizon" (docs/model.md): the cost cannot fall when a gap grows (alpha >= 0,
 /// epsilon <= 0, every failure model with a non-decreasing hazard), and the longest gap-minimal
 /// layered plan fits the horizon bound. Then the bound cuts no optimal layered plan.
