@@ -287,6 +287,10 @@ std::vector<OptionSpec> buildTable() {
   t.push_back(intOpt({"model.max-waypoints", "", "at most this many waypoint layers per gap when model.waypoints "
                       "is -1 (above it the leg bound stays a named restriction)", ""},
                      REDPLAN_REF(model.maxWaypoints), 0, 64));
+  t.push_back(intOpt({"model.transit-legs", "",
+                      "legs may span layers, an agent not needed at a layer being on its way (1 on, 0 off, -1: "
+                      "where a lemma needs it to prove exactness)", ""},
+                     REDPLAN_REF(model.transitLegs), -1, 1));
   t.push_back(intOpt({"model.max-size", "", "do not post models estimated above this many variables and reified "
                       "arrivals (0 = no limit; docs/design/model.md \"Model size\")", ""},
                      REDPLAN_REF(model.maxModelSize), 0, kNoMax));

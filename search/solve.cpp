@@ -137,22 +137,42 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
   // Timepoint orders: one search per linear extension of the qualitative network when it allows
   // several (up to model.max-orders), sharing the incumbent; a totally ordered mission runs once.
   const cp::TimepointOrder order = cp::timepointOrderOf(instance);
-  const auto orderCount = order.countExtensions(static_cast<std::uint64_t>(std::max(1, options.model.maxOrders)) + 1);
+  const auto maxOrders = static_cast<std::size_t>(std::max(0, options.model.maxOrders));
+  // The orders worth a search: those in which the requirements active together can share the
+  // agents (cp::occupancyAdmits; the others have no plan), found among at most kVisit extensions.
+  constexpr std::uint64_t kVisit = 100000;
+  std::vector<std::vector<int>> admitted;
+  bool enumerated = order.unique();
+  if (!order.unique() && maxOrders > 0) {
+    std::uint64_t visited = 0;
+    enumerated = order.forEachExtension([&](const std::vector<int>& classOrder) {
+      if (++visited > kVisit) return false;
+      if (cp::occupancyAdmits(instance, order.layerOrder(classOrder))) admitted.push_back(classOrder);
+      return admitted.size() <= maxOrders;
+    });
+  }
   std::vector<std::shared_ptr<const cp::ModelInstance>> instances;
   // Every order's model is posted before the search (the most promising first), so all of them
   // together must stay within model.max-size; otherwise one order, named as a restriction.
   const bool allFit = options.model.maxModelSize <= 0 ||
-                      static_cast<double>(size.total()) * static_cast<double>(orderCount) <=
+                      static_cast<double>(size.total()) * static_cast<double>(admitted.size()) <=
                           static_cast<double>(options.model.maxModelSize);
-  if (orderCount > 1 && orderCount <= static_cast<std::uint64_t>(options.model.maxOrders) && allFit) {
-    order.forEachExtension([&](const std::vector<int>& classOrder) {
+  if (!order.unique() && enumerated && admitted.empty()) {
+    // No order of the timepoints lets the requirements share the agents: no plan exists.
+    result.restrictions.clear();
+    result.status = SolveStatus::Infeasible;
+    result.stats.modelSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return result;
+  }
+  if (!order.unique() && enumerated && admitted.size() <= maxOrders && allFit) {
+    for (const auto& classOrder : admitted) {
       auto copy = std::make_shared<cp::ModelInstance>(instance);
       copy->layerOrder = order.layerOrder(classOrder);
       instances.push_back(std::move(copy));
-      return true;
-    });
+    }
     cp::OrderCoverage all;
     all.allExtensions = true;
+    all.orders = admitted;
     result.restrictions = cp::searchRestrictions(instance, all);
   } else {
     instances.push_back(built.instance);

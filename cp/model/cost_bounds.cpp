@@ -173,8 +173,9 @@ void postArrivalBounds(Home home, const MissionVars& m) {
       }
     }
   }
-  // Every agent's position at every layer: tau(layer k) >= earliest arrival there.
-  for (int a = 0; a < A; ++a) {
+  // Every agent's position at every layer: tau(layer k) >= earliest arrival there (unless legs may
+  // span layers: the position is then where the agent is going, not where it has arrived).
+  for (int a = 0; a < A && !in.transitLegs; ++a) {
     IntArgs e;
     bool any = false;
     for (int l = 0; l < L; ++l) {

@@ -56,7 +56,8 @@ bool connectable(const ModelInstance& in, const std::vector<int>& members) {
 template <class Tau>
 std::optional<std::vector<WrittenLeg>> writeLegs(const ModelInstance& in, const std::vector<std::vector<int>>& pos,
                                                  const CarrierAssignment& assignment, const Tau& tau,
-                                                 const propagators::LegTimingData& timing, bool split) {
+                                                 const propagators::LegTimingData& timing,
+                                                 const std::vector<std::vector<int>>& served, bool split) {
   const int A = static_cast<int>(in.agents.size());
   const int K = static_cast<int>(in.layerOrder.size());
   const int L = static_cast<int>(in.locations.size());
@@ -84,11 +85,17 @@ std::optional<std::vector<WrittenLeg>> writeLegs(const ModelInstance& in, const 
       keys.push_back(lastLeg[static_cast<std::size_t>(a)] >= 0 ? lastLeg[static_cast<std::size_t>(a)] : -1 - a);
     }
     const int rho = propagators::reconfigurationSeconds(keys, timing);
-    w.leg.departure = rho > 0 ? std::max(tau(k), latest + rho) : tau(k);
+    // Layered legs: every member arrived by tau_k. Across layers a member may still be on its way.
+    w.leg.departure = rho > 0 || in.transitLegs ? std::max(tau(k), latest + rho) : tau(k);
     w.leg.arrival = w.leg.departure + travel;
     return w;
   };
-  auto fits = [&](int k, const WrittenLeg& w) { return w.leg.arrival <= tau(k + 1) + 1e-9; };
+  // Across layers a leg need not end by the next layer; whether every agent arrives where it is
+  // needed is checked once all legs are written.
+  auto fits = [&](int k, const WrittenLeg& w) { return in.transitLegs || w.leg.arrival <= tau(k + 1) + 1e-9; };
+  const int R = static_cast<int>(in.requirements.size());
+  std::vector<std::vector<double>> readyAt(static_cast<std::size_t>(A), std::vector<double>(static_cast<std::size_t>(K), 0.0));
+  auto allMobile = [&](const std::vector<int>& members) { return std::all_of(members.begin(), members.end(), mobile); };
   for (int k = 0; k + 1 < K; ++k) {
     std::map<int, std::vector<int>> groups;  // from * L + to -> agents
     for (int a = 0; a < A; ++a)
@@ -115,12 +122,17 @@ std::optional<std::vector<WrittenLeg>> writeLegs(const ModelInstance& in, const 
           parts.push_back(make(k, from, to, sub));
           ok = ok && fits(k, parts.back()) && connectable(in, sub);
         }
-        if (!idle.empty()) {
+        if (!idle.empty() && in.transitLegs) {
+          for (int c : idle) parts.push_back(make(k, from, to, {c}));  // each on its own leg, as the model times them
+        } else if (!idle.empty()) {
           parts.push_back(make(k, from, to, idle));
           ok = ok && fits(k, parts.back());
         }
       }
-      if (!ok) {
+      if (!ok && in.transitLegs && allMobile(members)) {
+        parts.clear();  // mobile agents alone travel one leg each (propagators/agent_clocks.hpp)
+        for (int c : members) parts.push_back(make(k, from, to, {c}));
+      } else if (!ok) {
         parts.assign(1, make(k, from, to, members));
         if (split && !fits(k, parts.back())) return std::nullopt;
       }
@@ -133,6 +145,18 @@ std::optional<std::vector<WrittenLeg>> writeLegs(const ModelInstance& in, const 
         arrivedAt[static_cast<std::size_t>(a)] = w.leg.arrival;
       }
       out.push_back(std::move(w));
+    }
+    for (int a = 0; a < A; ++a) readyAt[static_cast<std::size_t>(a)][static_cast<std::size_t>(k + 1)] = arrivedAt[static_cast<std::size_t>(a)];
+  }
+  if (in.transitLegs && split) {
+    // Splitting changes coalitions, so a later departure may wait longer than the model assumed:
+    // every agent must still have arrived where it serves and by the last layer.
+    auto late = [&](int a, int k) { return readyAt[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)] > tau(k) + 1e-9; };
+    for (int a = 0; a < A; ++a) {
+      if (late(a, K - 1)) return std::nullopt;
+      for (int r = 0; r < R; ++r)
+        if (served[static_cast<std::size_t>(r)][static_cast<std::size_t>(a)] && late(a, in.layerOf(in.requirements[static_cast<std::size_t>(r)].from)))
+          return std::nullopt;
     }
   }
   return out;
@@ -153,7 +177,7 @@ Plan extractPlan(const MissionVars& model) {
   plan.missionFile = in.missionFile;
   plan.options = sem;
   // One leg per timepoint slot is the layered model's restriction unless waypoint layers add more.
-  plan.options.legPolicy = in.waypointsPerGap > 0 ? LegPolicy::Free : LegPolicy::OnePerTimepointSlot;
+  plan.options.legPolicy = in.waypointsPerGap > 0 || in.transitLegs ? LegPolicy::Free : LegPolicy::OnePerTimepointSlot;
   plan.status = PlanStatus::Feasible;
   auto tau = [&](int layer) { return static_cast<double>(model.times()[in.layerOrder[static_cast<std::size_t>(layer)]].val()); };
   for (std::size_t t = 0; t < static_cast<std::size_t>(in.missionTimepointCount()); ++t)  // no waypoint layer
@@ -198,8 +222,11 @@ Plan extractPlan(const MissionVars& model) {
   for (int a = 0; a < A; ++a)
     for (int k = 0; k < K; ++k) positions[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)] = model.position(a, k).val();
   const CarrierAssignment assignment = assignCarriers(in, positions);
-  auto legs = writeLegs(in, positions, assignment, tau, timing, true);
-  if (!legs) legs = writeLegs(in, positions, assignment, tau, timing, false);  // group legs always fit
+  std::vector<std::vector<int>> served(static_cast<std::size_t>(R), std::vector<int>(static_cast<std::size_t>(A)));
+  for (int r = 0; r < R; ++r)
+    for (int a = 0; a < A; ++a) served[static_cast<std::size_t>(r)][static_cast<std::size_t>(a)] = model.assigned(r, a).val();
+  auto legs = writeLegs(in, positions, assignment, tau, timing, served, true);
+  if (!legs) legs = writeLegs(in, positions, assignment, tau, timing, served, false);  // the model's own timing
   std::vector<AgentRoute> routes(static_cast<std::size_t>(A));
   for (int a = 0; a < A; ++a) {
     const auto& ag = in.agents[static_cast<std::size_t>(a)];

@@ -11,6 +11,7 @@
 
 #include "cp/model/cost_bounds.hpp"
 #include "cp/model/position_value.hpp"
+#include "propagators/agent_clocks.hpp"
 #include "propagators/composition_support.hpp"
 #include "propagators/energy_bound.hpp"
 #include "propagators/leg_timing.hpp"
@@ -238,6 +239,35 @@ void MissionVars::postLegTiming(Home home) {
   timing.coalitionSeconds = in.options.semantics.rhoCoalitionSeconds();
   timing.agentSeconds = in.options.semantics.rhoAgentSeconds();
   timing.upstreamFormula = in.options.semantics.rho == RhoVariant::Upstream;
+  if (in.transitLegs) {
+    // Legs may span layers: one clock per agent, arrival by the layers where it is needed.
+    propagators::AgentClocksData clocks;
+    clocks.timing = std::move(timing);
+    clocks.layers = in.layerCount();
+    for (const auto& req : in.requirements) clocks.firstLayer.push_back(in.layerOf(req.from));
+    IntVarArgs taus;
+    for (int k = 0; k < in.layerCount(); ++k) taus << layerTime(k);
+    propagators::agentClocks(home, positions_, taus, assignment_, std::move(clocks));
+    // Waypoint layers are then only slots that order an agent's legs within a gap: a leg departs
+    // at max(tau, its members' arrival + rho), so putting every waypoint at the time of the layer
+    // before it loses no plan (docs/design/model.md, "Legs across layers"), and a slot nobody
+    // moves in can be closed up with the next (the same plan): the used slots come first.
+    const int M = in.missionTimepointCount();
+    auto isWaypoint = [&](int k) { return in.layerOrder[static_cast<std::size_t>(k)] >= M; };
+    if (in.waypointsPerGap <= 0) return;
+    std::vector<BoolVar> moved;
+    for (int k = 0; k + 1 < in.layerCount(); ++k) {
+      if (isWaypoint(k + 1)) rel(home, gaps_[k] == 0);
+      BoolVarArgs any;
+      for (int a = 0; a < in.agentCount(); ++a) any << expr(home, position(a, k) != position(a, k + 1));
+      BoolVar m(home, 0, 1);
+      rel(home, BOT_OR, any, m);
+      moved.push_back(m);
+    }
+    for (int k = 0; k + 2 < in.layerCount(); ++k)
+      if (isWaypoint(k + 1)) rel(home, moved[static_cast<std::size_t>(k)], IRT_GQ, moved[static_cast<std::size_t>(k + 1)]);
+    return;
+  }
   for (int k = 0; k + 1 < in.layerCount(); ++k) {
     IntVarArgs history, taus;
     for (int a = 0; a < in.agentCount(); ++a)

@@ -2,6 +2,7 @@
 // ModelInstance lookups and completion of hand-made instances: admissible minimal compositions,
 // the horizon bound and E_max when not given (docs/design/model.md, "Instance").
 #include "cp/model/model_instance.hpp"
+#include "cp/model/restrictions.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -137,6 +138,7 @@ std::shared_ptr<const ModelInstance> finalizeInstance(ModelInstance in) {
   // may hold one, or a plan with a clamped leg would come out shorter than the verifier's travel
   // time. A horizon that large (17 years) is then named as a restriction (horizon-cap).
   in.horizonMax = std::min(in.horizonMax, kUnreachable - 1);
+  in.transitLegs = in.options.transitLegs > 0 || (in.options.transitLegs < 0 && transitLemmaApplies(in));
   if (in.eMaxKwh <= 0) {
     double watts = 0.0;
     for (const auto& a : in.agents) watts += in.types[static_cast<std::size_t>(a.type)].powerWatts;

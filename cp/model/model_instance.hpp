@@ -108,6 +108,9 @@ struct ModelInstance {
   /// waypoint layers (cp/model/waypoints.hpp), which no plan names.
   int missionTimepoints = -1;
   int waypointsPerGap = 0;                    ///< waypoint layers in each gap that has them
+  /// Legs may span layers: timing by agent clocks (propagators/agent_clocks.hpp) instead of one
+  /// leg per gap ending by the next layer (options.transitLegs resolved, restrictions.hpp).
+  bool transitLegs = false;
   /// Timepoint indices in layer order: a linear extension of the qualitative network.
   /// Layer 0 is the earliest timepoint (tau = 0). Routes make at most one leg between layers.
   std::vector<int> layerOrder;

@@ -33,12 +33,16 @@ struct ModelOptions {
   int costResolution = 1000000;  ///< cost units per unit of the real-valued cost (docs/design/model.md)
   /// Search every timepoint order the network allows (one search per linear extension, sharing the
   /// incumbent) when there are at most this many; above, one order only (a named restriction).
-  int maxOrders = 24;
+  int maxOrders = 200;
   /// Waypoint layers per gap between timepoints (several legs per gap, cp/model/waypoints.hpp);
   /// -1: none, except where the lone-carrier lemma bounds the legs a better plan needs, and then as
   /// many as it asks for, up to maxWaypoints (docs/design/model.md, "Several legs per gap").
   int waypoints = -1;
   int maxWaypoints = 8;
+  /// Legs may span layers (propagators/agent_clocks.hpp): an agent not needed at a layer may be on
+  /// its way there. 1 on, 0 off (every leg ends by the next layer), -1 where a lemma needs it to
+  /// drop the leg restriction (docs/design/model.md, "Legs across layers").
+  int transitLegs = -1;
   /// Refuse to post a model whose estimate (cp/model/model_size.hpp) exceeds this; 0 = no limit.
   long long maxModelSize = 2000000;
   FlowCheck flowCheck = FlowCheck::Leaves;  ///< transport flow check (docs/design/model.md)

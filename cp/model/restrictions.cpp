@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "cp/mission/mission.hpp"
+#include "cp/model/cost_bounds.hpp"
 #include "cp/model/timepoint_order.hpp"
 
 namespace redplan::cp {
@@ -67,9 +68,10 @@ bool triangleInequality(const ModelInstance& in) {
 /// The conditions the lone-mover lemmas share (docs/design/model.md, "Exactness"): exactly one
 /// available mobile agent, a move can only cost (alpha >= 0), no arrival is asked for, every
 /// requirement must hold, and the mover is pinned (present somewhere, serving) at every layer
-/// strictly between the first layer and the last layer at which a requirement starts. Returns the
-/// mover's index, or -1.
-int loneMover(const ModelInstance& in) {
+/// strictly between the first layer and the last layer at which a requirement starts (not needed
+/// when legs may span layers: the mover may then be on its way while a timepoint passes). Returns
+/// the mover's index, or -1.
+int loneMover(const ModelInstance& in, bool needPinning) {
   int mover = -1;
   for (int a = 0; a < in.agentCount(); ++a) {
     if (!in.isMobile(a)) continue;
@@ -80,6 +82,7 @@ int loneMover(const ModelInstance& in) {
   if (in.options.semantics.alpha < 0 || in.options.semantics.allowPartial) return -1;
   for (const auto& c : in.constraints)
     if (c.kind == ModelCardinalityConstraint::Kind::MinAccess && c.value > 0) return -1;
+  if (!needPinning) return mover;
   int lastStart = 0;
   for (const auto& r : in.requirements) lastStart = std::max(lastStart, in.layerOf(r.from));
   const auto perType = in.agentsPerType();
@@ -88,11 +91,8 @@ int loneMover(const ModelInstance& in) {
   return mover;
 }
 
-}  // namespace
-
-bool loneMoverLemmaHolds(const ModelInstance& in) {
-  if (loneMover(in) < 0 || !triangleInequality(in)) return false;
-  // Nothing worth carrying: no immobile agent can serve a requirement away from its start.
+/// No immobile agent can serve a non-start requirement away from its start: nothing is worth carrying.
+bool nothingToCarry(const ModelInstance& in) {
   for (const auto& a : in.agents) {
     if (in.types[static_cast<std::size_t>(a.type)].mobile) continue;
     for (const auto& r : in.requirements)
@@ -101,8 +101,36 @@ bool loneMoverLemmaHolds(const ModelInstance& in) {
   return true;
 }
 
+/// A move can only cost (alpha >= 0), no arrival is asked for, every requirement must hold.
+bool movesOnlyCost(const ModelInstance& in) {
+  if (in.options.semantics.alpha < 0 || in.options.semantics.allowPartial) return false;
+  for (const auto& c : in.constraints)
+    if (c.kind == ModelCardinalityConstraint::Kind::MinAccess && c.value > 0) return false;
+  return true;
+}
+
+/// The conditions of the lemma "no cargo" (docs/design/model.md), whatever the leg timing.
+bool noCargoConditions(const ModelInstance& in) {
+  const bool anyMobile = std::any_of(in.agents.begin(), in.agents.end(),
+                                     [&](const ModelAgent& a) { return in.types[static_cast<std::size_t>(a.type)].mobile; });
+  return anyMobile && movesOnlyCost(in) && nothingToCarry(in) && triangleInequality(in);
+}
+
+}  // namespace
+
+bool loneMoverLemmaHolds(const ModelInstance& in) {
+  return loneMover(in, true) >= 0 && triangleInequality(in) && nothingToCarry(in);
+}
+
+bool noCargoLemmaHolds(const ModelInstance& in) { return in.transitLegs && noCargoConditions(in); }
+
+bool transitLemmaApplies(const ModelInstance& in) {
+  if (stationaryLemmaHolds(in)) return false;  // no plan needs a leg: nothing to gain
+  return noCargoConditions(in) || (in.options.semantics.alpha > 0 && loneMover(in, false) >= 0);
+}
+
 int loneCarrierWaypoints(const ModelInstance& in, double cost) {
-  const int mover = loneMover(in);
+  const int mover = loneMover(in, !in.transitLegs);
   const auto& sem = in.options.semantics;
   if (mover < 0 || sem.alpha <= 0) return -1;
   const auto& mt = in.typeOf(mover);
@@ -140,10 +168,30 @@ int loneCarrierWaypoints(const ModelInstance& in, double cost) {
       if (!in.isMobile(a) && r.location != in.agent(a).start) carryForced = true;
     }
   }
+  // Some immobile agent must leave its start when a requirement needs more of its type than start there.
+  for (const auto& r : in.requirements) {
+    if (r.start || r.compositions.empty()) continue;
+    for (int t = 0; t < in.typeCount(); ++t) {
+      if (in.types[static_cast<std::size_t>(t)].mobile) continue;
+      int use = std::numeric_limits<int>::max();
+      for (const auto& c : r.compositions) use = std::min(use, c[static_cast<std::size_t>(t)]);
+      int here = 0;
+      for (const auto& a : in.agents) here += a.type == t && a.start == r.location ? 1 : 0;
+      if (use > here) carryForced = true;
+    }
+  }
   if (carryForced) forced[static_cast<std::size_t>(mover)] = true;
   double watts = 0.0;
   for (int a = 0; a < in.agentCount(); ++a)
     if (forced[static_cast<std::size_t>(a)]) watts += in.typeOf(a).powerWatts;
+  // Or the power the requirements' compositions need (cost_bounds.hpp), plus the mover when it
+  // must move and no requirement can count it.
+  double floor = static_cast<double>(missionPowerFloor(in));
+  const bool moverCounted = std::any_of(in.requirements.begin(), in.requirements.end(), [&](const ModelRequirement& r) {
+    return !r.start && canServe(in, in.agent(mover).type, r);
+  });
+  if (carryForced && !moverCounted) floor += mt.powerWatts;
+  watts = std::max(watts, floor);
   if (watts <= 0 || in.eMaxKwh <= 0) return -1;
   // A plan cheaper than `cost` has alpha E / E_max < cost - beta - min(0, epsilon) (SAT = 1,
   // SAF in [0, 1]) and E >= watts * H / 3.6e6, so every gap is shorter than this H.
@@ -156,6 +204,43 @@ int loneCarrierWaypoints(const ModelInstance& in, double cost) {
   const double horizon = slack * in.eMaxKwh * 3.6e6 / (sem.alpha * watts);
   const double legs = std::floor(horizon / shortest);
   return legs > 1e6 ? -1 : static_cast<int>(legs);
+}
+
+bool occupancyAdmits(const ModelInstance& in, const std::vector<int>& layerOrder) {
+  if (in.options.semantics.allowPartial) return true;  // a requirement may then be dropped
+  std::vector<int> layer(in.timepoints.size(), 0);
+  for (std::size_t k = 0; k < layerOrder.size(); ++k) layer[static_cast<std::size_t>(layerOrder[k])] = static_cast<int>(k);
+  const auto pool = in.agentsPerType();
+  const int T = in.typeCount();
+  // Per requirement and type: the fewest agents any admissible composition uses.
+  std::vector<std::vector<int>> use;
+  for (const auto& r : in.requirements) {
+    std::vector<int> u(static_cast<std::size_t>(T), 0);
+    if (!r.compositions.empty()) {
+      for (int t = 0; t < T; ++t) {
+        int m = std::numeric_limits<int>::max();
+        for (const auto& c : r.compositions) m = std::min(m, c[static_cast<std::size_t>(t)]);
+        u[static_cast<std::size_t>(t)] = m;
+      }
+    }
+    use.push_back(std::move(u));
+  }
+  for (std::size_t k = 0; k < layerOrder.size(); ++k) {
+    for (int t = 0; t < T; ++t) {
+      std::vector<int> here(in.locations.size(), 0);  // per location: the most any active requirement there needs
+      for (std::size_t r = 0; r < in.requirements.size(); ++r) {
+        const auto& q = in.requirements[r];
+        const int a = layer[static_cast<std::size_t>(q.from)], b = layer[static_cast<std::size_t>(q.to)];
+        if (a > static_cast<int>(k) || static_cast<int>(k) > b) continue;
+        auto& h = here[static_cast<std::size_t>(q.location)];
+        h = std::max(h, use[r][static_cast<std::size_t>(t)]);
+      }
+      long long sum = 0;
+      for (int h : here) sum += h;
+      if (sum > pool[static_cast<std::size_t>(t)]) return false;
+    }
+  }
+  return true;
 }
 
 bool stationaryLemmaHolds(const ModelInstance& in) {
@@ -214,15 +299,25 @@ std::vector<SearchRestriction> searchRestrictions(const ModelInstance& in, Order
                                              : fmt::format("one of {} orders", count),
                                in.options.maxOrders)});
   }
-  bool oneLegExact = stationaryLemmaHolds(in) || loneMoverLemmaHolds(in);
+  auto exactIn = [](const ModelInstance& x) {
+    return stationaryLemmaHolds(x) || loneMoverLemmaHolds(x) || noCargoLemmaHolds(x);
+  };
+  bool oneLegExact = exactIn(in);
   if (coverage.allExtensions && oneLegExact && !order.unique()) {
-    // Every order is searched with its own layer order; the lemma must hold in each of them.
-    order.forEachExtension([&](const std::vector<int>& classOrder) {
+    // Every order is searched with its own layer order; the lemma must hold in each of them (the
+    // orders left out have no plan at all).
+    auto holdsIn = [&](const std::vector<int>& classOrder) {
       ModelInstance copy = in;
       copy.layerOrder = order.layerOrder(classOrder);
-      oneLegExact = stationaryLemmaHolds(copy) || loneMoverLemmaHolds(copy);
+      oneLegExact = exactIn(copy);
       return oneLegExact;
-    });
+    };
+    if (coverage.orders.empty()) {
+      order.forEachExtension(holdsIn);
+    } else {
+      for (const auto& o : coverage.orders)
+        if (!holdsIn(o)) break;
+    }
   }
   if (!oneLegExact) {
     out.push_back({"one-leg-per-gap",

@@ -16,7 +16,16 @@ namespace redplan::cp {
 /// How the timepoint order is searched.
 struct OrderCoverage {
   bool allExtensions = false;  ///< every linear extension of the network is searched (solve's order branch)
+  /// The class orders searched when not all are (the others proved to have no plan,
+  /// occupancyAdmits); empty: every extension.
+  std::vector<std::vector<int>> orders;
 };
+
+/// False when no valid plan can have its timepoints in the layer order `layerOrder` (timepoint
+/// indices): at some layer, requirements active at different locations need more agents of a
+/// type than exist (every composition of each uses that many; without allow-partial every
+/// requirement holds). Such orders need no search (docs/design/model.md, "Every order, searched").
+[[nodiscard]] bool occupancyAdmits(const ModelInstance& in, const std::vector<int>& layerOrder);
 
 /// The restrictions of the layered model of `in` (ids: docs/plan-format.md, "Restrictions").
 [[nodiscard]] std::vector<SearchRestriction> searchRestrictions(const ModelInstance& in,
@@ -37,9 +46,20 @@ struct OrderCoverage {
 /// one direct leg.
 [[nodiscard]] bool loneMoverLemmaHolds(const ModelInstance& in);
 
+/// Lemma "no cargo" (docs/design/model.md): legs may span layers (in.transitLegs), some agent is
+/// mobile, alpha >= 0, no min-access constraint, no allow-partial, no immobile agent can serve a
+/// non-start requirement away from its start, and the distances obey the triangle inequality.
+/// Then every valid plan becomes one where each mobile agent travels alone and directly from
+/// each requirement it serves to the next, one leg per gap, of no higher cost.
+[[nodiscard]] bool noCargoLemmaHolds(const ModelInstance& in);
+
+/// Whether legs across layers (model.transit-legs = -1) are needed by a lemma: "no cargo", or
+/// "lone carrier" without its pinning condition. Stationary missions need no legs at all.
+[[nodiscard]] bool transitLemmaApplies(const ModelInstance& in);
+
 /// Lemma "lone carrier" (docs/model.md): the lone-mover conditions except that immobile agents
-/// may need carrying. Every leg then has the mover on it, so legs are sequential and no leg
-/// spans a timepoint; a plan cheaper than `cost` has every gap shorter than a horizon derived from
+/// may need carrying, and without the pinning when legs may span layers (in.transitLegs). Every leg
+/// then has the mover on it, so legs are sequential (and, pinned, no leg spans a timepoint); a plan cheaper than `cost` has every gap shorter than a horizon derived from
 /// the cost (alpha > 0 and the power of the agents every plan uses), so it makes at most
 /// floor(horizon / shortest leg) legs per gap, and that many waypoint layers per gap
 /// (cp/model/waypoints.hpp) represent it. Returns that number, or -1 if the lemma does not apply.

@@ -148,6 +148,10 @@ TEST_CASE("exact enumeration: partially ordered tiny missions match the exhausti
           tally.restricted, " optimal-under-restriction, ", tally.restrictedInfeasible, " infeasible-under-restriction, ",
           tally.limit, " stopped by a limit; ", feasible, " feasible\n", tally.lines);
   CHECK(feasible >= 20);
+  // Exactness, not only consistency: the model proves its answer for the mission on most of the
+  // family (several rovers on their own clocks, every order the occupancy admits). The rest are
+  // one carrier whose leg bound exceeds model.max-waypoints (named legs-per-gap).
+  CHECK(tally.exact >= 20);
 }
 
 TEST_CASE("exact enumeration: ferry missions need several legs in one gap and match the exhaustive optimum") {
@@ -180,6 +184,9 @@ TEST_CASE("exact enumeration: ferry missions need several legs in one gap and ma
   // The family really needs several legs in one gap (so this test can fail a one-leg solver).
   CHECK(chains >= static_cast<int>(kFerryMissions) / 2);
   CHECK(tally.beatsOneLeg >= chains / 2);
+  // Several trips in one gap, proved: the lone-carrier bound with legs across layers.
+  CHECK(tally.exact + tally.limit >= static_cast<int>(kFerryMissions));
+  CHECK(tally.exact >= 10);
 }
 
 TEST_CASE("exact enumeration: the issue's bundled missions (ferry, renumbered partial-order visits)") {
