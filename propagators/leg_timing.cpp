@@ -28,15 +28,23 @@ int reconfigurationSeconds(const std::vector<long long>& keys, const LegTimingDa
   return static_cast<int>(std::ceil(t - 1e-9));
 }
 
+long long startCoalitionKey(int agent, const LegTimingData& data) {
+  const auto a = static_cast<std::size_t>(agent);
+  if (a < data.startGroup.size() && data.startGroup[a] >= 0)
+    return -1 - static_cast<long long>(data.startGroup.size()) - data.startGroup[a];  // below every agent's own key
+  return -1 - agent;
+}
+
 namespace {
 /// Coalition key of agent a arriving at layer k: the last gap j < k in which it moved (with its
-/// origin), or a unique negative key if it never moved. `at(a, j)` gives positions.
+/// origin), or its start key (startCoalitionKey) if it never moved. `at(a, j)` gives positions.
 template <class At>
-long long coalitionKey(int a, int k, int locations, At at) {
+long long coalitionKey(int a, int k, const LegTimingData& data, At at) {
+  const long long locations = data.locations;
   for (int j = k - 1; j >= 0; --j) {
     if (at(a, j) != at(a, j + 1)) return (static_cast<long long>(j) * locations + at(a, j)) * locations + at(a, j + 1);
   }
-  return -1 - a;
+  return startCoalitionKey(a, data);
 }
 
 /// The layer at which agent a last arrived before layer k (the end of its last move), 0 if never.
@@ -58,7 +66,7 @@ bool legTimesHold(const LegTimingData& data, const std::vector<std::vector<int>>
     const int l = at(a, k), l2 = at(a, k + 1);
     if (l == l2) continue;
     const int leg = l * nl + l2;
-    keys[leg].push_back(coalitionKey(a, k, nl, at));
+    keys[leg].push_back(coalitionKey(a, k, data, at));
     arrived[leg] = std::max(arrived[leg], arrivalLayer(a, k, at));
     if (data.mobile[static_cast<std::size_t>(a)])
       travel[leg] = std::max(travel[leg], data.travel[static_cast<std::size_t>(data.type[static_cast<std::size_t>(a)])][static_cast<std::size_t>(leg)]);
@@ -81,7 +89,7 @@ long long requiredGap(const LegTimingData& data, const std::vector<std::vector<i
     const int l = at(a, k), l2 = at(a, k + 1);
     if (l == l2) continue;
     const int leg = l * nl + l2;
-    keys[leg].push_back(coalitionKey(a, k, nl, at));
+    keys[leg].push_back(coalitionKey(a, k, data, at));
     if (data.mobile[static_cast<std::size_t>(a)]) {
       const int tt = data.travel[static_cast<std::size_t>(data.type[static_cast<std::size_t>(a)])][static_cast<std::size_t>(leg)];
       travel[leg] = std::max(travel[leg], tt);
@@ -159,7 +167,7 @@ ExecStatus LegTiming::propagate(Space& home, const ModEventDelta&) {
     for (int j = 0; j < k && historyFixed; ++j) historyFixed = view(a, j).assigned();
     if (historyFixed) {
       auto fixedAt = [&](int b, int j) { return view(b, j).val(); };
-      keys[leg].push_back(coalitionKey(a, k, nl, fixedAt));
+      keys[leg].push_back(coalitionKey(a, k, d, fixedAt));
       arrived[leg] = std::max(arrived[leg], arrivalLayer(a, k, fixedAt));
     } else {
       allFixed = false;
@@ -230,6 +238,8 @@ void legTiming(Home home, const IntVarArgs& pos, IntVar gap, const IntVarArgs& t
   if (data.layer < 0 || pos.size() % width != 0) throw ArgumentError("legTiming", "positions are not agents x (layer+2)");
   const auto n = static_cast<std::size_t>(pos.size() / width);
   if (data.type.size() != n || data.mobile.size() != n) throw ArgumentError("legTiming", "agent data size mismatch");
+  if (!data.startGroup.empty() && data.startGroup.size() != n)
+    throw ArgumentError("legTiming", "start groups are not one per agent");
   for (const auto& t : data.travel)
     if (static_cast<int>(t.size()) != data.locations * data.locations)
       throw ArgumentError("legTiming", "travel table is not locations x locations");

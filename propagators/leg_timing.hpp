@@ -4,7 +4,8 @@
 // for every group G of agents going l -> l' in gap k (semantics §3.4: a leg takes at least
 // distance / v of its slowest carrier and departs after the reconfiguration at l has finished).
 // rho follows the verifier's reading: the members are partitioned by the leg they arrived on
-// (agents that never moved form singleton coalitions); with more than one coalition
+// (agents that never moved form singleton coalitions, except those that start docked, which form
+// one coalition per start group: <start-coalition/>, cp/plan/verify_motion.cpp); with more than one coalition
 // rho = t_a * #coalitions + t_b * |G| (paper), or the upstream sum.
 // The reconfiguration may start as soon as the last member has arrived (semantics §3.4 asks only
 // that the departure follows it), possibly long before tau_k while the members still serve there.
@@ -36,7 +37,14 @@ struct LegTimingData {
   double coalitionSeconds = 600.0;             ///< t_a
   double agentSeconds = 100.0;                 ///< t_b
   bool upstreamFormula = false;                ///< MoreOrg's sum instead of the paper's formula
+  /// Per agent: the start group it starts docked in (>= 0; agents of one group that have not moved
+  /// yet are one coalition), or -1 for an agent on its own. Empty: every agent starts on its own.
+  std::vector<int> startGroup;
 };
+
+/// Coalition key of an agent that has not moved yet: its start group's, else its own
+/// (negative, distinct from every arrival key).
+[[nodiscard]] long long startCoalitionKey(int agent, const LegTimingData& data);
 
 /// rho of a group whose members are given by coalition key (equal keys = arrived together).
 [[nodiscard]] int reconfigurationSeconds(const std::vector<long long>& keysOfMembers, const LegTimingData& data);

@@ -169,13 +169,6 @@ void MissionBuilder::placeAgents() {
       diags_.error(req.pos, fmt::format("requirement {} has <start-coalition/> but is not a start requirement (its start "
                                         "is ordered after the mission start): only agents that start can start docked",
                                         req.fileIds.front()));
-    else if (req.startCoalition)
-      // The verifier and the simulator read the mark; the solver's model does not yet (it
-      // charges the group rho as if its agents had arrived apart): say what its claims mean.
-      diags_.warning(req.pos, fmt::format("requirement {} starts its agents docked (<start-coalition/>): plans that "
-                                          "use this verify, but redplan solve charges the group rho as if it had "
-                                          "arrived apart, so its optimal and infeasible hold only among such plans",
-                                          req.fileIds.front()));
   }
 
   for (const auto& e : m_->pool_) {

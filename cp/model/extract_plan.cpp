@@ -81,7 +81,8 @@ std::optional<std::vector<WrittenLeg>> writeLegs(const ModelInstance& in, const 
       const auto& ag = in.agents[static_cast<std::size_t>(a)];
       (mobile(a) ? w.leg.carriers : w.leg.carried).push_back(ag.name);
       if (mobile(a)) travel = std::max(travel, in.travelSeconds(ag.type, from, to));
-      keys.push_back(lastLeg[static_cast<std::size_t>(a)] >= 0 ? lastLeg[static_cast<std::size_t>(a)] : -1 - a);
+      keys.push_back(lastLeg[static_cast<std::size_t>(a)] >= 0 ? lastLeg[static_cast<std::size_t>(a)]
+                                                               : propagators::startCoalitionKey(a, timing));
     }
     const int rho = propagators::reconfigurationSeconds(keys, timing);
     w.leg.departure = rho > 0 ? std::max(tau(k), latest + rho) : tau(k);
@@ -194,6 +195,7 @@ Plan extractPlan(const MissionVars& model) {
   timing.coalitionSeconds = sem.rhoCoalitionSeconds();
   timing.agentSeconds = sem.rhoAgentSeconds();
   timing.upstreamFormula = sem.rho == RhoVariant::Upstream;
+  for (const auto& ag : in.agents) timing.startGroup.push_back(ag.startGroup);
   std::vector<std::vector<int>> positions(static_cast<std::size_t>(A), std::vector<int>(static_cast<std::size_t>(K)));
   for (int a = 0; a < A; ++a)
     for (int k = 0; k < K; ++k) positions[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)] = model.position(a, k).val();

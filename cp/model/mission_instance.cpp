@@ -119,7 +119,9 @@ ModelInstanceResult buildModelInstance(std::shared_ptr<const Mission> mission, c
   // Agents (available only).
   for (const auto& a : m.agents()) {
     if (!a.available()) continue;
-    in.agents.push_back({a.name, static_cast<int>(a.type.index()), locOf(a.start)});
+    const bool docked = a.startRequirement.valid() && m.requirement(a.startRequirement).startCoalition;
+    in.agents.push_back({a.name, static_cast<int>(a.type.index()), locOf(a.start),
+                         docked ? static_cast<int>(a.startRequirement.index()) : -1});
   }
   // Time.
   for (const auto& t : m.timepoints()) in.timepoints.push_back(t.name);

@@ -228,6 +228,7 @@ void MissionVars::postLegTiming(Home home) {
   for (int a = 0; a < in.agentCount(); ++a) {
     timing.type.push_back(in.agent(a).type);
     timing.mobile.push_back(in.isMobile(a));
+    timing.startGroup.push_back(in.agent(a).startGroup);
   }
   for (int t = 0; t < in.typeCount(); ++t) {
     std::vector<int> tt(static_cast<std::size_t>(L * L));

@@ -45,6 +45,9 @@ struct ModelAgent {
   std::string name;   ///< "SherpaTT#0"
   int type = 0;       ///< index in ModelInstance::types
   int start = 0;      ///< start location index
+  /// Starts docked with the other agents of this start group (the mission index of its start
+  /// requirement, marked <start-coalition/>), or -1: on its own (LegTimingData::startGroup).
+  int startGroup = -1;
 };
 
 /// A linear row over the type counts of one requirement: sum_m coef[m] * n_m (>= | <=) bound.

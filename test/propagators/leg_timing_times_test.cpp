@@ -15,7 +15,10 @@ using redplan::test::checkPropagator;
 
 TEST_SUITE("propagators") {
   TEST_CASE("leg timing with layer times: departure after the last arrival plus rho, on every assignment") {
+    for (const auto& startGroup : {std::vector<int>{}, std::vector<int>{0, -1, 0}, std::vector<int>{1, 1, 1}}) {
+    CAPTURE(startGroup.size());
     LegTimingData data;
+    data.startGroup = startGroup;
     data.locations = 2;
     data.layer = 1;
     data.type = {0, 0, 1};
@@ -50,6 +53,7 @@ TEST_SUITE("propagators") {
                       return a[9] == a[12] - a[11] && legTimesHold(data, posOf(a), {a[10], a[11], a[12]});
                     },
                     400);
+    }
   }
 
   TEST_CASE("leg timing with layer times: agents waiting since the start reconfigure before tau_k") {
@@ -70,5 +74,13 @@ TEST_SUITE("propagators") {
     // With tau_1 later than the reconfiguration the leg departs at tau_1.
     CHECK(legTimesHold(data, pos, {0, 2000, 2010}));
     CHECK_FALSE(legTimesHold(data, pos, {0, 2000, 2009}));
+    // Started docked (<start-coalition/>), they leave at tau_1 with no reconfiguration at all.
+    data.startGroup = {4, 4};
+    CHECK(legTimesHold(data, pos, {0, 1000, 1010}));
+    CHECK_FALSE(legTimesHold(data, pos, {0, 1000, 1009}));
+    CHECK(requiredGap(data, pos) == 10);
+    // Docked in different start groups they are two coalitions again.
+    data.startGroup = {4, 5};
+    CHECK(requiredGap(data, pos) == 1410);
   }
 }

@@ -172,9 +172,14 @@ TEST_SUITE("propagators") {
   TEST_CASE("leg timing: the gap holds travel plus reconfiguration on every assignment") {
     // Paper and upstream rho, t_a = 2 s and t_b = 1 s (different, so that counting coalitions and
     // counting agents are told apart; two merging singletons then need 2*2 + 2*1 = 6 s).
+    // Also with agents 0 and 2 starting docked (<start-coalition/>): while neither has moved they
+    // are one coalition, so leaving together costs nothing and joining agent 1 costs two coalitions.
+    for (const auto& startGroup : {std::vector<int>{}, std::vector<int>{0, -1, 0}})
     for (bool upstream : {false, true}) {
       CAPTURE(upstream);
+      CAPTURE(startGroup.size());
       LegTimingData data;
+      data.startGroup = startGroup;
       data.locations = 2;
       data.layer = 1;
       data.type = {0, 0, 1};

@@ -74,7 +74,8 @@ inline int scaledReliability(const std::vector<ReliabilityFactor>& factors, cons
 /// §1 and §3.4 for the gap between layers k and k+1: every group of agents making the same leg
 /// l -> l' needs the travel time of its slowest mobile member plus the reconfiguration rho at l.
 /// The coalition structure of a group: members that arrived at l on the same leg (same gap, same
-/// origin) form one coalition, an agent that never moved is a coalition of its own; one coalition
+/// origin) form one coalition, an agent that never moved is a coalition of its own unless it starts
+/// docked (LegTimingData::startGroup: the unmoved agents of one start group are one); one coalition
 /// only means nothing is reconfigured (rho = 0). Paper: rho = t_a |CS| + t_b |G|; upstream
 /// (reference §6.2): the sum over source coalitions B of t_a + t_b |G n B|.
 inline long long neededGap(const LegTimingData& d, const std::vector<std::vector<int>>& pos) {
@@ -95,7 +96,9 @@ inline long long neededGap(const LegTimingData& d, const std::vector<std::vector
       if (d.mobile[a]) travel = std::max(travel, d.travel[d.type[a]][leg.first * d.locations + leg.second]);
     std::map<Arrival, int> coalitions;  // arrival -> members of G in it
     for (int a : members) {
-      Arrival arrival{-1, -1, -1, a};
+      // An agent that never moved is on its own, or in its docked start group (<start-coalition/>).
+      const bool docked = static_cast<std::size_t>(a) < d.startGroup.size() && d.startGroup[a] >= 0;
+      Arrival arrival{-1, -1, -1, docked ? -2 - d.startGroup[a] : a};
       for (int j = k - 1; j >= 0; --j)
         if (pos[a][j] != pos[a][j + 1]) {
           arrival = Arrival{j, pos[a][j], pos[a][j + 1], -1};

@@ -224,3 +224,98 @@ TEST_CASE("exact enumeration: a reconfiguration may run while its agents still s
   MESSAGE(tally.lines);
 }
 }
+
+namespace {
+/// A start requirement element marked <start-coalition/>: its agents start docked.
+std::string docked(std::string requirementXml) {
+  const std::string after = "</temporal-requirement>\n";
+  return requirementXml.insert(requirementXml.find(after) + after.size(), "      <start-coalition/>\n");
+}
+
+/// A depot and a site 1 km away (SherpaTT: 2000 s).
+std::string twoPlaces() {
+  return "  <constants>\n    <location><id>depot</id><x>0</x><y>0</y><z>0</z></location>\n"
+         "    <location><id>site</id><x>1000</x><y>0</y><z>0</z></location>\n  </constants>\n  <requirements>\n";
+}
+}  // namespace
+
+TEST_SUITE("search") {
+TEST_CASE("exact enumeration: start-coalition groups leave together without rho and pay it when others join") {
+  // The solver reads <start-coalition/> as the verifier does (cp/plan/verify_motion.cpp): agents of
+  // a marked start requirement that have not moved are one coalition, so leaving together (or a
+  // part of them leaving) costs no rho, and rho counts the group as one coalition when others join.
+  Tally tally;
+  // The solver's plan, verified, at the exhaustive optimum (compare() also checks the status).
+  auto solveDocked = [&](const std::string& xml, const std::string& label) {
+    const auto exact = compare(xml, label, tally);
+    REQUIRE(exact.optimum);
+    cp::LoadOptions load;
+    load.catalog = orgmodel::Catalog::fromEnvironment();
+    auto loaded = cp::loadMissionText(xml, label + ".xml", load);
+    REQUIRE(loaded.mission);
+    search::PlannerOptions options;
+    options.search.strategy = search::Strategy::Bab;
+    options.search.timeLimitSeconds = 20;
+    auto solved = search::solve(loaded.mission, options);
+    REQUIRE(solved.best);
+    CHECK(cp::verifyPlan(*loaded.mission, *solved.best, solved.best->options).valid());
+    CHECK(solved.best->cost.cost == doctest::Approx(*exact.optimum).epsilon(1e-9));
+    return *solved.best;
+  };
+  // 1. One SherpaTT docked with one Payload; the Payload is needed at the site. Without the mark
+  // the pair pays rho = 2 x 600 + 2 x 100 = 1400 s from time 0 (t2 = 3400, H = 3401 s); docked it
+  // leaves at tau(t1) = 1 s: t2 = 1 + 2000 s, H = 2002 s.
+  const auto pairReqs = [](bool mark) {
+    const auto start = test::tinyRequirement(0, "depot", "t0", "t1", {{"SherpaTT", 1}, {"Payload", 1}});
+    return (mark ? docked(start) : start) + test::tinyRequirement(1, "site", "t2", "t3", {{"Payload", 1}});
+  };
+  const std::string tail = "  </requirements>\n  <constraints>\n    <temporal-constraints>\n"
+                           "      <lessThan lval=\"t1\" rval=\"t2\"/>\n      <lessThan lval=\"t4\" rval=\"t2\"/>\n"
+                           "    </temporal-constraints>\n  </constraints>\n</mission>\n";
+  const std::string pairTail = "  </requirements>\n  <constraints>\n    <temporal-constraints>\n"
+                               "      <lessThan lval=\"t1\" rval=\"t2\"/>\n    </temporal-constraints>\n  </constraints>\n</mission>\n";
+  const auto loose = solveDocked(test::tinyMissionHead("pair-loose", 1, 0, 1) + twoPlaces() + pairReqs(false) + pairTail, "pair-loose");
+  const auto pair = solveDocked(test::tinyMissionHead("pair-docked", 1, 0, 1) + twoPlaces() + pairReqs(true) + pairTail, "pair-docked");
+  CHECK(loose.timeOf("t3").value_or(0) == doctest::Approx(3401));
+  CHECK(pair.timeOf("t3").value_or(0) == doctest::Approx(2002));
+  REQUIRE(pair.legs.size() == 1);
+  CHECK(pair.legs[0].departure == doctest::Approx(1));
+  CHECK(pair.cost.energyKwh < loose.cost.energyKwh);
+  CHECK(pair.cost.cost < loose.cost.cost);
+
+  // 2. Join: the docked pair and a second Payload that starts on its own; both Payloads are needed
+  // at the site. Together they are 2 coalitions: rho = 2 x 600 + 3 x 100 = 1500 s from time 0, so
+  // t2 = 3500 s (ferrying instead, back empty and re-docking, arrives only at 7401 s); unmarked
+  // the three are 3 coalitions, rho = 3 x 600 + 300 = 2100 s, t2 = 4100 s.
+  const auto joinReqs = [](bool mark) {
+    const auto start = test::tinyRequirement(0, "depot", "t0", "t1", {{"SherpaTT", 1}, {"Payload", 1}});
+    return (mark ? docked(start) : start) + test::tinyRequirement(2, "depot", "t0", "t4", {{"Payload", 1}}) +
+           test::tinyRequirement(1, "site", "t2", "t3", {{"Payload", 2}});
+  };
+  const auto join = solveDocked(test::tinyMissionHead("join-docked", 1, 0, 2) + twoPlaces() + joinReqs(true) + tail, "join-docked");
+  const auto joinLoose = solveDocked(test::tinyMissionHead("join-loose", 1, 0, 2) + twoPlaces() + joinReqs(false) + tail, "join-loose");
+  CHECK(join.timeOf("t2").value_or(0) == doctest::Approx(3500));
+  CHECK(joinLoose.timeOf("t2").value_or(0) == doctest::Approx(4100));
+
+  // 3. Split: SherpaTT and two Payloads docked; one Payload stays for a 3000 s depot task from
+  // t4 = 2 s, the other is needed at the site. The part that leaves was one coalition: no rho, so
+  // it arrives at 2001 s, before the depot task ends (H = 3002 s); charged rho = 1400 s it could
+  // not arrive before 3400 s (H = 3401 s).
+  const auto splitReqs = [](bool mark) {
+    const auto start = test::tinyRequirement(0, "depot", "t0", "t1", {{"SherpaTT", 1}, {"Payload", 2}});
+    return (mark ? docked(start) : start) + test::tinyRequirement(2, "depot", "t4", "t5", {{"Payload", 1}}) +
+           test::tinyRequirement(1, "site", "t2", "t3", {{"Payload", 1}});
+  };
+  const std::string splitTail = "  </requirements>\n  <constraints>\n    <temporal-constraints>\n"
+                                "      <lessThan lval=\"t1\" rval=\"t2\"/>\n      <lessThan lval=\"t1\" rval=\"t4\"/>\n"
+                                "      <lessThan lval=\"t4\" rval=\"t2\"/>\n"
+                                "      <duration min=\"3000\"><from>t4</from><to>t5</to></duration>\n"
+                                "    </temporal-constraints>\n  </constraints>\n</mission>\n";
+  const auto split = solveDocked(test::tinyMissionHead("split-docked", 1, 0, 2) + twoPlaces() + splitReqs(true) + splitTail, "split-docked");
+  const auto splitLoose = solveDocked(test::tinyMissionHead("split-loose", 1, 0, 2) + twoPlaces() + splitReqs(false) + splitTail, "split-loose");
+  CHECK(splitLoose.timeOf("t3").value_or(0) == doctest::Approx(3401));
+  CHECK(split.timeOf("t5").value_or(0) == doctest::Approx(3002));
+  CHECK(split.timeOf("t3").value_or(0) <= 3002);
+  MESSAGE(tally.lines);
+}
+}

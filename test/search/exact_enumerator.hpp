@@ -260,7 +260,7 @@ class ExactEnumerator {
     }
   }
 
-  /// Agents of one type with one start are interchangeable (swap their assignments and routes):
+  /// Agents of one type with one start (and start group) are interchangeable (swap their assignments and routes):
   /// only assignments whose requirement sets do not decrease along such agents' indices are tried.
   bool canonical() const {
     const int A = static_cast<int>(m_.agents().size());
@@ -271,7 +271,9 @@ class ExactEnumerator {
     };
     for (int a = 0; a < A; ++a)
       for (int b = a + 1; b < A; ++b)
-        if (agent(a).type == agent(b).type && agent(a).start == agent(b).start && servedSet(a) > servedSet(b)) return false;
+        if (agent(a).type == agent(b).type && agent(a).start == agent(b).start && startGroup(a) == startGroup(b) &&
+            servedSet(a) > servedSet(b))
+          return false;
     return true;
   }
 
@@ -352,12 +354,20 @@ class ExactEnumerator {
     return s;
   }
 
-  /// rho of a group leaving together, given the leg each member arrived on (-1: start stay).
+  /// The start requirement agent b starts docked in (<start-coalition/>), or -1: it starts alone.
+  int startGroup(int b) const {
+    const auto sr = agent(b).startRequirement;
+    return sr.valid() && m_.requirement(sr).startCoalition ? sr.value : -1;
+  }
+
+  /// rho of a group leaving together, given the leg each member arrived on (-1: start stay, its
+  /// own coalition unless it started docked, then one per start group).
   double rho(const std::vector<int>& members, const std::vector<int>& inLeg) const {
     std::set<int> coalitions;
+    const int A = static_cast<int>(m_.agents().size());
     for (int b : members) {
       const int in = inLeg[static_cast<std::size_t>(b)];
-      coalitions.insert(in >= 0 ? in : -1 - b);
+      coalitions.insert(in >= 0 ? in : startGroup(b) >= 0 ? -1 - A - startGroup(b) : -1 - b);
     }
     if (coalitions.size() <= 1) return 0.0;
     return options_.rhoCoalitionSeconds() * double(coalitions.size()) + options_.rhoAgentSeconds() * double(members.size());
@@ -414,13 +424,14 @@ class ExactEnumerator {
       if (std::isfinite(next)) cutBound_ = std::min(cutBound_, costBound(next, power));
       return;
     }
-    // Interchangeable immobile agents here: same type, arrival leg and requirements.
+    // Interchangeable immobile agents here: same type, arrival leg (or start group) and requirements.
     std::map<std::pair<std::pair<int, int>, std::uint64_t>, std::vector<int>> groups;
     for (int b = 0; b < static_cast<int>(m_.agents().size()); ++b) {
       if (b == c || !agent(b).available() || agent(b).mobile || s.loc[static_cast<std::size_t>(b)] != here || !needsToMove(b)) continue;
       std::uint64_t mask = 0;
       for (std::size_t q = 0; q < choice_.size(); ++q) mask |= std::uint64_t(assigned(q, b)) << q;
-      groups[{{agent(b).type.value, s.inLeg[static_cast<std::size_t>(b)]}, mask}].push_back(b);
+      const int in = s.inLeg[static_cast<std::size_t>(b)];
+      groups[{{agent(b).type.value, in >= 0 ? in : -2 - startGroup(b)}, mask}].push_back(b);
     }
     std::vector<std::vector<int>> g;
     for (auto& [key, members] : groups) g.push_back(members);
