@@ -354,7 +354,7 @@ void MissionVars::postModelConstraints(Home home) {
   }
 }
 
-// Symmetry: agents of one type with one start are interchangeable; keep the lexicographically
+// Symmetry: agents of one type with one start (and start group) are interchangeable; keep the lexicographically
 // largest (assignment column, then route) first. Valid because no constraint names an agent.
 void MissionVars::postSymmetryBreaking(Home home) {
   const auto& in = *instance_;
@@ -368,7 +368,7 @@ void MissionVars::postSymmetryBreaking(Home home) {
     for (int b = a + 1; b < in.agentCount(); ++b) {
       const auto& x = in.agent(a);
       const auto& y = in.agent(b);
-      if (x.type != y.type || x.start != y.start) continue;
+      if (x.type != y.type || x.start != y.start || x.startGroup != y.startGroup) continue;  // docked ones differ
       rel(home, signature(a), IRT_GQ, signature(b));
       break;  // chain to the next interchangeable agent only
     }

@@ -20,7 +20,7 @@ struct ModelOptions {
   SemanticOptions semantics;     ///< validity and scoring (weights, allow-partial, templ-compat, E_max, ...)
   int psiMobile = 0;             ///< ψ_m: per requirement, at most this many mobile agents beyond the chosen minimal composition
   int psiImmobile = 0;           ///< ψ_¬m: same for immobile agents
-  bool symmetryBreaking = true;  ///< lex-order interchangeable agents (same type, same start)
+  bool symmetryBreaking = true;  ///< lex-order interchangeable agents (same type, start and start group)
   bool agentSequencing = true;   ///< travel between two requirements one agent serves bounds their times
   int horizonMaxSeconds = 0;     ///< upper bound on every timepoint [s]; 0: derived (docs/design/model.md)
   int safetyResolution = 100000; ///< SAF is an integer in [0, safetyResolution]

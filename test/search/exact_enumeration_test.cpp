@@ -314,6 +314,19 @@ TEST_CASE("exact enumeration: start-coalition groups leave together without rho 
   const auto split = solveDocked(test::tinyMissionHead("split-docked", 1, 0, 2) + twoPlaces() + splitReqs(true) + splitTail, "split-docked");
   const auto splitLoose = solveDocked(test::tinyMissionHead("split-loose", 1, 0, 2) + twoPlaces() + splitReqs(false) + splitTail, "split-loose");
   CHECK(splitLoose.timeOf("t3").value_or(0) == doctest::Approx(3401));
+
+  // 4. A docked Payload and two loose ones at one depot (the start requirement naming more
+  // Payloads receives Payload#0 and #1, the docked one #2): not interchangeable, so symmetry
+  // breaking may not order them; the docked one is the one to send (compare() checks the optimum).
+  const std::string mixedReqs =
+      docked(test::tinyRequirement(0, "depot", "t0", "t1", {{"SherpaTT", 1}, {"Payload", 1}})) +
+      test::tinyRequirement(2, "depot", "t0", "t4", {{"Payload", 2}}) + test::tinyRequirement(1, "site", "t2", "t3", {{"Payload", 1}}) +
+      test::tinyRequirement(3, "depot", "t5", "t6", {{"Payload", 2}});
+  const std::string mixedTail = "  </requirements>\n  <constraints>\n    <temporal-constraints>\n"
+                                "      <lessThan lval=\"t1\" rval=\"t2\"/>\n      <lessThan lval=\"t4\" rval=\"t2\"/>\n"
+                                "      <lessThan lval=\"t2\" rval=\"t5\"/>\n    </temporal-constraints>\n  </constraints>\n</mission>\n";
+  const auto mixed = solveDocked(test::tinyMissionHead("mixed-docked", 1, 0, 3) + twoPlaces() + mixedReqs + mixedTail, "mixed-docked");
+  CHECK(mixed.timeOf("t2").value_or(0) == doctest::Approx(2001));
   CHECK(split.timeOf("t5").value_or(0) == doctest::Approx(3002));
   CHECK(split.timeOf("t3").value_or(0) <= 3002);
   MESSAGE(tally.lines);
