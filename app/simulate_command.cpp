@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `redplan simulate MISSION PLAN.json --runs N --seed S [--semantics formula|physical] [--json]
-// [--threads T] [--replan [--replan-time-limit S] [--max-replans K]]`: Monte-Carlo execution of
+// [--threads T] [--replan [--replan-time-limit S] [--max-replans K] [--replan-cold]]`: Monte-Carlo execution of
 // a plan against the organisation model's failure models (sim/, docs/simulation.md). The plan
 // must pass the verifier first. Exit 0 done, 2 bad input or invalid plan.
 #include <fmt/format.h>
@@ -27,6 +27,7 @@ struct SimulateArgs {
   unsigned threads = 1;
   bool replan = false;
   double replanTimeLimit = 10.0;
+  bool replanCold = false;
   int maxReplans = 4;
 };
 
@@ -68,9 +69,10 @@ void printText(const sim::SimulationReport& r) {
                              double(p.missionSuccess) / double(std::max<std::size_t>(1, r.runs)), p.missionSuccess,
                              r.runs, r.missionRate);
     std::cout << fmt::format("  {} re-plannings in {} runs: {} with a plan, {} verified, {} remainders invalid, {} "
-                             "stopped by the limit; {:.3f} s mean, {:.3f} s max\n",
+                             "stopped by the limit, {} warm-started; {:.3f} s mean, {:.3f} s max; first plan after "
+                             "{:.3f} s, cost {:.4f} (means over those with a plan)\n",
                              p.replans, p.runsWithReplan, p.solved, p.verified, p.invalidRemainders, p.limitReached,
-                             p.meanSeconds, p.maxSeconds);
+                             p.warmStarted, p.meanSeconds, p.maxSeconds, p.meanFirstPlanSeconds, p.meanCost);
   }
 }
 
@@ -107,7 +109,9 @@ nlohmann::json toJson(const sim::SimulationReport& r) {
     j["recovered_success"] = double(p.missionSuccess) / double(std::max<std::size_t>(1, r.runs));
     j["replan"] = {{"runs_with_replan", p.runsWithReplan}, {"replans", p.replans},       {"solved", p.solved},
                    {"verified", p.verified},             {"invalid_remainders", p.invalidRemainders},
-                   {"limit_reached", p.limitReached},    {"mean_seconds", p.meanSeconds}, {"max_seconds", p.maxSeconds}};
+                   {"limit_reached", p.limitReached},    {"mean_seconds", p.meanSeconds}, {"max_seconds", p.maxSeconds},
+                   {"warm_started", p.warmStarted},      {"mean_first_plan_seconds", p.meanFirstPlanSeconds},
+                   {"mean_cost", p.meanCost}};
   }
   return j;
 }
@@ -147,6 +151,7 @@ ExitCode runSimulate(const SimulateArgs& args) {
     ro.planner = sim::defaultReplanPlannerOptions(args.replanTimeLimit);
     ro.planner.seed = args.seed;
     ro.maxReplans = args.maxReplans;
+    ro.warmStart = !args.replanCold;
     options.replan = ro;
   }
   const auto result = sim::simulate(loaded->mission, loaded->plan, options, [](std::size_t done, std::size_t total) {
@@ -179,6 +184,8 @@ const CommandRegistration kRegistration{45, [](CLI::App& root, ExitCode& exitCod
   cmd->add_option("--replan-time-limit", args->replanTimeLimit, "time limit of each re-planning solve [s] (default 10)")
       ->check(CLI::Range(0.01, 86400.0));
   cmd->add_option("--max-replans", args->maxReplans, "re-plannings per run at most (default 4)")->check(CLI::Range(1, 100));
+  cmd->add_flag("--replan-cold", args->replanCold,
+                "re-plan without the warm start from the rest of the plan in force (for comparisons)");
   cmd->callback([args, &exitCode] { exitCode = runSimulate(*args); });
 }};
 

@@ -211,6 +211,13 @@ void printSummary(const search::SolveResult& r, const search::PlannerOptions& o,
                      e.timeToBestSeconds < 0 ? std::string("-") : fmt::format("{:.2f}s", e.timeToBestSeconds),
                      e.elapsedSeconds);
   out << fmt::format("E_max: {:.3f} kWh ({})\n", r.stats.eMaxKwh, r.stats.eMaxRule);
+  if (r.stats.warmStartLevel >= 0)  // search/warm_start.hpp
+    out << "warm start: "
+        << (r.stats.warmStartKept ? "the hint itself (the search found nothing better)"
+            : r.stats.warmStartLevel == 0 ? "no plan near the hint"
+            : r.stats.warmStartLevel == 1 ? "first incumbent with the hint's assignments and positions"
+                                          : "first incumbent with the hint's assignments")
+        << "\n";
   if (const auto& f = r.stats.flow; f.checks + f.lpChecks + f.suggestions > 0)
     out << fmt::format("flow: {} exact and {} LP checks failed {} nodes, {} brancher solves, {:.2f}s; "
                        "nogoods learnt {} used {}\n",
@@ -265,6 +272,7 @@ json summaryJson(const search::SolveResult& r, const search::PlannerOptions& o,
                  {"time_to_best", e.timeToBestSeconds < 0 ? json(nullptr) : json(e.timeToBestSeconds)},
                  {"elapsed", e.elapsedSeconds}, {"model_seconds", r.stats.modelSeconds}};
   j["e_max"] = {{"kwh", r.stats.eMaxKwh}, {"rule", r.stats.eMaxRule}};
+  if (r.stats.warmStartLevel >= 0) j["warm_start"] = {{"level", r.stats.warmStartLevel}, {"hint_kept", r.stats.warmStartKept}};
   const auto& f = r.stats.flow;
   j["flow"] = {{"checks", f.checks},           {"lp_checks", f.lpChecks},
                {"failures", f.failures},       {"suggestions", f.suggestions},

@@ -46,17 +46,23 @@ for row in "${rows[@]}"; do
       >"$out/$name-$sem.json" 2>/dev/null
   done
 done
+# Re-planning with the warm start (default) and without it (--replan-cold): -replan.json, -replan-cold.json
 for name in sim-spare sim-spread; do
   IFS='|' read -r _ mission plan <<<"$(printf '%s\n' "${rows[@]}" | grep "^$name|")"
-  echo "simulate.sh: $name replan" >&2
-  "$exe" simulate "$mission" "$plan" --runs "$replanRuns" --seed "$seed" --threads "$threads" --replan \
-    --replan-time-limit 10 --json >"$out/$name-replan.json" 2>/dev/null
+  for mode in "" -cold; do
+    echo "simulate.sh: $name replan$mode" >&2
+    "$exe" simulate "$mission" "$plan" --runs "$replanRuns" --seed "$seed" --threads "$threads" --replan \
+      --replan-time-limit 10 ${mode:+--replan-cold} --json >"$out/$name-replan$mode.json" 2>/dev/null
+  done
 done
-# re-planning on the paper plan: few runs, each re-plan solve is bounded by 10 s
+# re-planning on the paper plan: few runs, each re-plan solve is bounded by 10 s; one thread, so
+# that the two modes meet the same machine load
 IFS='|' read -r _ mission plan <<<"$(printf '%s\n' "${rows[@]}" | grep "^paper|")"
-echo "simulate.sh: paper replan" >&2
-"$exe" simulate "$mission" "$plan" --runs "${PAPER_REPLAN_RUNS:-10}" --seed "$seed" --threads "$threads" --replan \
-  --max-replans 1 --replan-time-limit 10 --json >"$out/paper-replan.json" 2>/dev/null
+for mode in "" -cold; do
+  echo "simulate.sh: paper replan$mode" >&2
+  "$exe" simulate "$mission" "$plan" --runs "${PAPER_REPLAN_RUNS:-10}" --seed "$seed" --threads 1 --replan \
+    --max-replans 1 --replan-time-limit 10 ${mode:+--replan-cold} --json >"$out/paper-replan$mode.json" 2>/dev/null
+done
 # throughput on the paper plan, one and two threads
 IFS='|' read -r _ mission plan <<<"$(printf '%s\n' "${rows[@]}" | grep "^paper|")"
 for sem in formula physical; do
@@ -92,12 +98,16 @@ done
   done
   echo "## Re-planning (physical semantics, --replan, bab with a 10 s limit per re-plan)"
   echo
-  echo "$replanRuns runs for the bundled plans; ${PAPER_REPLAN_RUNS:-10} runs and one re-plan per run (--max-replans 1) for the paper plan."
+  echo "$replanRuns runs for the bundled plans; ${PAPER_REPLAN_RUNS:-10} runs and one re-plan per run (--max-replans 1, one thread) for the paper plan."
+  echo "warm: each re-plan is warm-started from the rest of the plan in force (search.warm-start); cold: --replan-cold."
+  echo "first plan = time from the start of a re-planning to the solver's first plan, cost = the new plan's cost (means over the re-plans with a plan)."
   echo
-  echo "| plan | unrepaired success | recovered success | runs that re-planned | re-plans | with a plan | verified | invalid remainders | stopped by the limit | mean / max re-plan time [s] |"
-  echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---|"
+  echo "| plan | start | unrepaired success | recovered success | runs that re-planned | re-plans | with a plan | verified | invalid remainders | stopped by the limit | warm-started | mean / max re-plan time [s] | first plan [s] | cost |"
+  echo "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|"
   for name in sim-spare sim-spread paper; do
-    jq -r --arg n "$name" '"| \($n) | \(.mission_success*10000|round/10000) | \(.recovered_success*10000|round/10000) | \(.replan.runs_with_replan) | \(.replan.replans) | \(.replan.solved) | \(.replan.verified) | \(.replan.invalid_remainders) | \(.replan.limit_reached) | \(.replan.mean_seconds*1000|round/1000) / \(.replan.max_seconds*1000|round/1000) |"' "$out/$name-replan.json"
+    for mode in "" -cold; do
+      jq -r --arg n "$name" --arg m "${mode:+cold}" '"| \($n) | \(if $m == "" then "warm" else $m end) | \(.mission_success*10000|round/10000) | \(.recovered_success*10000|round/10000) | \(.replan.runs_with_replan) | \(.replan.replans) | \(.replan.solved) | \(.replan.verified) | \(.replan.invalid_remainders) | \(.replan.limit_reached) | \(.replan.warm_started) | \(.replan.mean_seconds*1000|round/1000) / \(.replan.max_seconds*1000|round/1000) | \(.replan.mean_first_plan_seconds*1000|round/1000) | \(.replan.mean_cost*10000|round/10000) |"' "$out/$name-replan$mode.json"
+    done
   done
   echo
   echo "## Throughput on the paper plan ($runs runs)"

@@ -218,6 +218,10 @@ std::vector<OptionSpec> buildTable() {
                          "branchers: staged (compositions, agents, routes layer by layer), model-default, or "
                          "staged-agent-routes (routes agent by agent, immobile ones from the transport flow)", ""},
                         REDPLAN_REF(search.branching), kBranchingNames));
+  t.push_back(textOpt({"search.warm-start", "warm-start",
+                       "plan JSON (an earlier --out, or a plan of an earlier version of the mission) whose assignments "
+                       "and routes seed the search; the result is never worse than a valid one (empty: none)", ""},
+                      REDPLAN_REF(search.warmStartFile)));
   // flow: how the model solves the transport flow (ModelOptions::flow).
   t.push_back(boolOpt({"flow.integral", "", "integral flows (false: LP relaxation only, a bound)", ""},
                       REDPLAN_REF(model.flow.integral)));

@@ -73,6 +73,7 @@ struct SearchOptions {
   bool randomTieBreak = false;        ///< break variable-selection ties at random (seeded)
   bool payloadAffinity = true;        ///< staged: payloads stay with their carriers, carriers fetch waiting loads
   Branching branching = Branching::Staged;  ///< which branching is posted on the root
+  std::string warmStartFile;          ///< plan JSON seeding the search (search/warm_start.hpp); empty = none
 };
 
 /// What the outer layer prints and writes.

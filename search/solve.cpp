@@ -14,7 +14,9 @@
 #include "cp/model/restrictions.hpp"
 #include "cp/model/timepoint_order.hpp"
 #include "cp/model/waypoints.hpp"
+#include "cp/plan/verifier.hpp"
 #include "search/branching.hpp"
+#include "search/warm_start.hpp"
 
 namespace redplan::search {
 namespace {
@@ -91,7 +93,7 @@ SolveResult solve(const cp::Mission& mission, const PlannerOptions& options, Sol
 }
 
 SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const PlannerOptions& options,
-                  SolutionObserver* observer) {
+                  SolutionObserver* observer, const cp::Plan* warmStart) {
   SolveResult result;
   const auto t0 = Clock::now();
   auto built = cp::buildModelInstance(mission, options.model);
@@ -102,6 +104,22 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
   }
   const auto& instance = *built.instance;
   const double res = instance.options.costResolution;
+  // The warm-start hint (search/warm_start.hpp), and its exact cost when it is a valid plan.
+  std::optional<cp::Plan> hintFromFile;
+  if (warmStart == nullptr && !options.search.warmStartFile.empty()) {
+    hintFromFile = loadWarmStart(options.search.warmStartFile, *mission, result.diagnostics);
+    if (!hintFromFile) {
+      result.status = SolveStatus::ModelError;
+      return result;
+    }
+    warmStart = &*hintFromFile;
+  }
+  std::optional<double> hintCost;
+  if (warmStart != nullptr) {
+    result.stats.warmStartLevel = 0;
+    const auto report = cp::verifyPlan(*mission, *warmStart, options.model.semantics);
+    if (report.valid()) hintCost = report.score.cost;
+  }
   result.restrictions = cp::searchRestrictions(instance);
   result.stats.eMaxKwh = instance.eMaxKwh;
   result.stats.eMaxRule = instance.eMaxRule;
@@ -199,6 +217,7 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
   std::unique_ptr<cp::MissionModel> best;
   bool complete = true;
   std::optional<double> openBound;  // smallest root bound of an order whose search did not finish
+  bool warmTried = false;           // the hint's neighbourhood is searched once, in the first round
   const auto runStart = Clock::now();
   // One round: every order's model with `perGap` waypoint layers, sharing the incumbent `best`.
   std::vector<std::shared_ptr<const cp::ModelInstance>> searched;  // the last round's instances
@@ -230,6 +249,25 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
       rootBound = runs.front().rootBound;
       result.stats.rootBound = rootBound;
       anyRoot = true;
+    }
+    if (warmStart != nullptr && !warmTried) {
+      warmTried = true;
+      // Once: the hint's neighbourhood in the most promising orders gives the first incumbent.
+      for (auto& run : runs) {
+        auto w = searchNearHint(*run.root, *warmStart, options.search, options.seed, onSolution);
+        total.nodes += w.stats.nodes;
+        total.fails += w.stats.fails;
+        total.propagations += w.stats.propagations;
+        total.solutions += w.stats.solutions;
+        total.depth = std::max(total.depth, w.stats.depth);
+        if (w.stats.timeToFirstSeconds >= 0 && total.timeToFirstSeconds < 0) total.timeToFirstSeconds = w.stats.timeToFirstSeconds;
+        if (w.best) {
+          total.timeToBestSeconds = std::chrono::duration<double>(Clock::now() - runStart).count();
+          best = std::move(w.best);
+          result.stats.warmStartLevel = w.level;
+          break;
+        }
+      }
     }
     for (std::size_t i = 0; i < runs.size(); ++i) {
       auto& run = runs[i];
@@ -324,8 +362,36 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
         }
   }
   result.stats.modelSeconds = std::chrono::duration<double>(runStart - t0).count();
+  auto keepHint = [&] {
+    if (!hintCost || (result.best && result.best->cost.cost <= *hintCost + 1e-9)) return;
+    // A valid hint the search did not match (it lies outside the model's restrictions, or the
+    // budget ran out): return it, claiming nothing about optimality.
+    cp::Plan plan = *warmStart;
+    plan.options = options.model.semantics;
+    const auto score = cp::verifyPlan(*mission, plan, plan.options).score;
+    plan.cost.cost = score.cost;
+    plan.cost.sat = score.sat;
+    plan.cost.saf = score.saf;
+    plan.cost.energyKwh = score.energyKwh;
+    plan.cost.eMaxKwh = score.eMaxKwh;
+    result.status = SolveStatus::Feasible;
+    // The bound stays what the search proved (none if no model was searched), capped by the hint.
+    if (result.bound) result.bound = std::min(*result.bound, plan.cost.cost);
+    else if (anyRoot) result.bound = std::min(openBound.value_or(rootBound), plan.cost.cost);
+    result.gap.reset();
+    if (result.bound) result.gap = relativeGap(plan.cost.cost, *result.bound);
+    plan.status = cp::PlanStatus::Feasible;
+    plan.restrictions = result.restrictions;
+    plan.caps = cp::RedundancyCaps{instance.options.psiMobile, instance.options.psiImmobile};
+    plan.cost.bound = result.bound;
+    plan.cost.gap = result.gap;
+    fillStatistics(plan, total);
+    result.stats.warmStartKept = true;
+    result.best = std::move(plan);
+  };
   if (!anyRoot && !best) {
     result.status = exhaustedStatus(false, result.restrictions);
+    keepHint();
     return result;
   }
   total.elapsedSeconds = std::chrono::duration<double>(Clock::now() - runStart).count();
@@ -355,6 +421,7 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
     result.status = complete ? exhaustedStatus(false, result.restrictions) : SolveStatus::LimitReached;
     if (result.status == SolveStatus::LimitReached) result.bound = openBound.value_or(rootBound);
   }
+  keepHint();
   return result;
 }
 

@@ -62,6 +62,10 @@ struct Stats {
   double eMaxKwh = 0;               ///< the E_max used
   FlowStats flow;                   ///< the transport-flow check (zero when it is off)
   int waypoints = 0;                ///< waypoint layers per gap of the last model searched
+  /// Warm start (search/warm_start.hpp): -1 no hint; 0 the hint's neighbourhood gave no plan;
+  /// 1 or 2 the level whose plan became the first incumbent.
+  int warmStartLevel = -1;
+  bool warmStartKept = false;       ///< the hint itself was returned (the search found nothing better)
 };
 
 /// What a run produced.
@@ -95,9 +99,12 @@ class SolutionObserver {
   virtual void onPlan(const cp::Plan& plan, const Progress& progress) = 0;
 };
 
-/// Solve `mission` under `options`. The mission must outlive the call.
+/// Solve `mission` under `options`. The mission must outlive the call. `warmStart` (a plan of the
+/// mission or of an earlier version of it) seeds the search (search/warm_start.hpp); without it,
+/// options.search.warmStartFile names one (read here; a bad file is a ModelError).
 [[nodiscard]] SolveResult solve(const std::shared_ptr<const cp::Mission>& mission,
-                                const PlannerOptions& options, SolutionObserver* observer = nullptr);
+                                const PlannerOptions& options, SolutionObserver* observer = nullptr,
+                                const cp::Plan* warmStart = nullptr);
 /// Same for a mission held elsewhere (not owned; must outlive the call).
 [[nodiscard]] SolveResult solve(const cp::Mission& mission, const PlannerOptions& options,
                                 SolutionObserver* observer = nullptr);

@@ -95,6 +95,8 @@ SimulationReport simulate(const std::shared_ptr<const cp::Mission>& mission, con
   std::map<std::string, std::size_t> causes;
   if (options.replan) rep.replan = ReplanStats{};
   double replanSeconds = 0.0;
+  double firstSeconds = 0.0, costs = 0.0;  // over the re-plannings with a plan
+  std::size_t withPlan = 0;
   auto fold = [&](const RunOutcome& o) {
     bool all = true;
     for (std::size_t i = 0; i < o.held.size(); ++i) {
@@ -120,6 +122,12 @@ SimulationReport simulate(const std::shared_ptr<const cp::Mission>& mission, con
                          ? 1
                          : 0;
         st.verified += ev.planVerified ? 1 : 0;
+        st.warmStarted += ev.warmStartLevel > 0 ? 1 : 0;
+        if (ev.firstPlanSeconds >= 0) {
+          firstSeconds += ev.firstPlanSeconds;
+          costs += ev.cost;
+          ++withPlan;
+        }
         st.limitReached +=
             ev.status == search::SolveStatus::Feasible || ev.status == search::SolveStatus::LimitReached ? 1 : 0;
         replanSeconds += ev.seconds;
@@ -151,6 +159,10 @@ SimulationReport simulate(const std::shared_ptr<const cp::Mission>& mission, con
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   rep.runsPerSecond = rep.seconds > 0.0 ? double(options.runs) / rep.seconds : 0.0;
   if (rep.replan && rep.replan->replans > 0) rep.replan->meanSeconds = replanSeconds / double(rep.replan->replans);
+  if (rep.replan && withPlan > 0) {
+    rep.replan->meanFirstPlanSeconds = firstSeconds / double(withPlan);
+    rep.replan->meanCost = costs / double(withPlan);
+  }
   for (auto& s : rep.requirements) {
     s.observed = options.runs ? double(s.held) / double(options.runs) : 0.0;
     std::tie(s.ciLow, s.ciHigh) = wilsonInterval(s.held, options.runs, kZ95);

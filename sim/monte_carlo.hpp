@@ -58,8 +58,11 @@ struct ReplanStats {
   std::size_t verified = 0;         ///< ... whose plan passed the verifier
   std::size_t invalidRemainders = 0;///< remainder missions that did not validate
   std::size_t limitReached = 0;     ///< solves stopped by the limit (feasible/unknown): not reproducible
+  std::size_t warmStarted = 0;      ///< solves whose first incumbent came from the warm start
   std::size_t missionSuccess = 0;   ///< runs in which every requirement held with re-planning
   double meanSeconds = 0.0, maxSeconds = 0.0;  ///< wall time per re-planning
+  double meanFirstPlanSeconds = 0.0;  ///< time to the first plan, over the re-plannings with one
+  double meanCost = 0.0;              ///< cost of the new plan, over the re-plannings with one
 };
 
 /// The report.

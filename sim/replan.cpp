@@ -98,12 +98,19 @@ ReplannedRun replanRun(const std::shared_ptr<const cp::Mission>& original, const
     ev.remainderValid = rem.mission != nullptr;
     std::optional<cp::Plan> next;
     if (rem.mission) {
-      auto result = search::solve(rem.mission, options.planner);
+      // The rest of the plan in force names withdrawn agents and no longer verifies, but the
+      // assignments and routes of everyone else are a good first descent (warm_start.hpp).
+      auto result = search::solve(rem.mission, options.planner, nullptr, options.warmStart ? &rem.rest : nullptr);
       ev.status = result.status;
+      ev.warmStartLevel = result.stats.warmStartLevel;
+      if (result.stats.engine.timeToFirstSeconds >= 0)
+        ev.firstPlanSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() -
+                              (result.stats.engine.elapsedSeconds - result.stats.engine.timeToFirstSeconds);
       if (result.best) {
         const auto report = cp::verifyPlan(*rem.mission, *result.best, result.best->options);
         ev.violations = report.violations.size();
         ev.planVerified = report.valid();
+        ev.cost = result.best->cost.cost;
         next = std::move(result.best);
       }
     }

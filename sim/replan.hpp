@@ -20,6 +20,7 @@ namespace redplan::sim {
 struct ReplanOptions {
   search::PlannerOptions planner;  ///< solver options (time limit, strategy, seed); progress off
   int maxReplans = 4;              ///< at most this many re-plans per run; later breaks stand
+  bool warmStart = true;           ///< seed each solve with the rest of the plan in force (search/warm_start.hpp)
 };
 
 /// Planner options for re-planning: branch and bound (complete, so a solve that finishes within
@@ -34,6 +35,9 @@ struct ReplanEvent {
   bool remainderValid = false;    ///< the remainder mission validated
   bool planVerified = false;      ///< the new plan passed the verifier (false also without plan)
   std::size_t violations = 0;     ///< verifier violations of the new plan
+  int warmStartLevel = -1;        ///< search::Stats::warmStartLevel of the solve
+  double firstPlanSeconds = -1.0; ///< from the start of the re-planning to the solver's first plan (-1: none)
+  double cost = 0.0;              ///< cost of the new plan (with one)
 };
 
 /// Outcome of one run.

@@ -212,3 +212,24 @@ TEST_CASE("solve cli: an upstream TemPl configuration sets psi and threads") {
   CHECK(r.out.find("psi-mobile = 2") != std::string::npos);
 }
 }
+
+TEST_SUITE("app") {
+TEST_CASE("solve cli: --warm-start seeds the search from a plan file; a bad one is one error, exit 2, no plan") {
+  const fs::path plan = tempFile("warm.json");
+  Run r = runRedplan("solve " + tiny("one-rover-one-payload.xml") + " --strategy bab --time-limit 30 --warm-start " +
+                     tiny("one-rover-one-payload.plan.json") + " --out " + plan.string());
+  CHECK(r.code == 0);
+  CHECK(r.out.find("warm start: first incumbent") != std::string::npos);
+  REQUIRE(fs::exists(plan));
+  CHECK(runRedplan("verify " + tiny("one-rover-one-payload.xml") + " " + plan.string()).code == 0);
+  fs::remove(plan);
+  const std::string missing = tempFile("no-such-hint.json").string();
+  r = runRedplan("solve " + tiny("one-rover-one-payload.xml") + " --warm-start " + missing + " --out " + plan.string());
+  CHECK(r.code == 2);
+  CHECK(r.err.find(missing + ": error: cannot open plan file") != std::string::npos);
+  std::size_t errors = 0;
+  for (std::size_t at = 0; (at = r.err.find("error:", at)) != std::string::npos; ++at) ++errors;
+  CHECK(errors == 1);
+  CHECK_FALSE(fs::exists(plan));
+}
+}
