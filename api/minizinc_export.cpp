@@ -11,6 +11,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "cp/model/restrictions.hpp"
 #include "redplan/minizinc.hpp"
 
 namespace redplan {
@@ -38,7 +39,21 @@ int clipInt(long long x) { return static_cast<int>(std::clamp<long long>(x, -100
 
 }  // namespace
 
-std::string exportMiniZinc(const ModelInstance& in, Diagnostics& diags) {
+std::string exportMiniZinc(const ModelInstance& instance, Diagnostics& diags) {
+  MiniZincExport one;
+  one.orders.push_back(std::shared_ptr<const ModelInstance>(std::shared_ptr<const ModelInstance>{}, &instance));
+  one.restrictions = cp::searchRestrictions(instance);
+  one.waypoints = instance.waypointsPerGap;
+  return exportMiniZinc(one, diags);
+}
+
+std::string exportMiniZinc(const MiniZincExport& model, Diagnostics& diags) {
+  if (model.orders.empty() || !model.orders.front()) {
+    diags.error({"", 0, 0}, "export-mzn: no model instance to export");
+    return {};
+  }
+  // Everything but the layers is the same in every order's instance; the layers are per order.
+  const ModelInstance& in = *model.orders.front();
   const auto& sem = in.options.semantics;
   const SourcePos where{in.missionFile, 0, 0};
   if (sem.allowPartial) {
@@ -50,9 +65,15 @@ std::string exportMiniZinc(const ModelInstance& in, Diagnostics& diags) {
     return {};
   }
   const int R = static_cast<int>(in.requirements.size()), T = static_cast<int>(in.types.size());
-  const int A = static_cast<int>(in.agents.size()), K = static_cast<int>(in.layerOrder.size());
-  const int L = static_cast<int>(in.locations.size()), P = static_cast<int>(in.timepoints.size());
-  const int H = std::max(0, in.horizonMax), S = in.options.safetyResolution;
+  const int NO = static_cast<int>(model.orders.size());
+  int K = 0, H = 0;
+  for (const auto& o : model.orders) {
+    K = std::max(K, static_cast<int>(o->layerOrder.size()));
+    H = std::max(H, o->horizonMax);
+  }
+  const int A = static_cast<int>(in.agents.size());
+  const int L = static_cast<int>(in.locations.size()), P = in.missionTimepointCount();
+  const int S = in.options.safetyResolution;
   const auto pool = in.agentsPerType();
   auto mobile = [&](int a) { return in.types[static_cast<std::size_t>(in.agents[static_cast<std::size_t>(a)].type)].mobile; };
   std::ostringstream o;
@@ -63,7 +84,25 @@ std::string exportMiniZinc(const ModelInstance& in, Diagnostics& diags) {
     << "%   minizinc --solver redplan THIS.mzn        (redplan's propagators)\n"
     << "%   minizinc --solver gecode -I <prefix>/share/minizinc/redplan/decomposition THIS.mzn\n"
     << "% Objective: the cost in units of 1/" << in.options.costResolution << "; 'score' is the exact real cost.\n"
-    << "include \"redplan.mzn\";\ninclude \"table.mzn\";\n\n";
+    << "% Covers " << NO << (NO == 1 ? " timepoint order" : " timepoint orders (the order is a decision)") << " and "
+    << model.waypoints << " waypoint layers per gap"
+    << (model.searched ? " (the count redplan solve's waypoint deepening ended with)" : "") << ".\n";
+  if (model.restrictions.empty()) {
+    o << "% Restrictions: none (its optimum is the mission's optimum; unsatisfiable means infeasible).\n";
+  } else {
+    o << "% Restrictions (as redplan solve names them; the optimum holds under them):\n";
+    for (const auto& r : model.restrictions) o << "%   " << r.id << ": " << r.text << "\n";
+  }
+  o << "include \"redplan.mzn\";\ninclude \"table.mzn\";\n\n";
+  o << "% timepoint orders (layer order; '~waypoint' layers are free layers between two timepoints):\n";
+  for (int k = 0; k < NO; ++k) {
+    std::vector<std::string> names;
+    for (int t : model.orders[static_cast<std::size_t>(k)]->layerOrder)
+      names.push_back(model.orders[static_cast<std::size_t>(k)]->timepoints[static_cast<std::size_t>(t)]);
+    o << fmt::format("%   {}: {}\n", k + 1, fmt::join(names, " -> "));
+  }
+  o << "\n";
+    ;
 
   // Names, as comments and output strings.
   o << "% agents (index: name, type, start):\n";
@@ -73,20 +112,43 @@ std::string exportMiniZinc(const ModelInstance& in, Diagnostics& diags) {
                      in.locations[static_cast<std::size_t>(in.agents[static_cast<std::size_t>(a)].start)]);
   std::vector<std::string> locNames, tpNames;
   for (const auto& l : in.locations) locNames.push_back("\"" + l + "\"");
-  for (const auto& t : in.timepoints) tpNames.push_back("\"" + t + "\"");
+  for (int t = 0; t < P; ++t) tpNames.push_back("\"" + in.timepoints[static_cast<std::size_t>(t)] + "\"");
   o << "array[0.." << L - 1 << "] of string: location_name = array1d(0.." << L - 1 << ", " << list(locNames) << ");\n";
   o << "array[0.." << P - 1 << "] of string: timepoint_name = array1d(0.." << P - 1 << ", " << list(tpNames) << ");\n\n";
 
-  // Time.
-  std::vector<int> layerTp(in.layerOrder.begin(), in.layerOrder.end());
-  o << "% --- time: tau per timepoint, layers in a fixed linear order, gaps between layers\n"
+  // Time: the layer order of each timepoint order; tau per mission timepoint, lt per layer.
+  // layer_tp[o, k]: the mission timepoint at layer k of order o, -1 a waypoint layer, -2 padding
+  // (orders with fewer layers repeat their last layer: same time, same positions).
+  std::vector<int> layerTp, slot, horizon;
+  for (const auto& ord : model.orders) {
+    const int Ko = static_cast<int>(ord->layerOrder.size());
+    for (int k = 0; k < K; ++k) {
+      const int t = k < Ko ? ord->layerOrder[static_cast<std::size_t>(k)] : -2;
+      layerTp.push_back(t >= P ? -1 : t);
+    }
+    for (int t = 0; t < P; ++t) slot.push_back(ord->layerOf(t));
+    horizon.push_back(ord->horizonMax);
+  }
+  o << "% --- time: tau per timepoint, lt per layer; the layer order is order 'order' of the list above\n"
     << "int: H = " << H << ";\n"
+    << (NO == 1 ? std::string("int: order = 1;\n") : fmt::format("var 1..{}: order;\n", NO))
     << "array[0.." << P - 1 << "] of var 0..H: tau;\n"
-    << "array[0.." << K - 1 << "] of int: layer_tp = array1d(0.." << K - 1 << ", " << list(layerTp) << ");\n"
+    << "array[0.." << K - 1 << "] of var 0..H: lt;\n"
+    << "array[1.." << NO << ", 0.." << K - 1 << "] of int: layer_tp = array2d(1.." << NO << ", 0.." << K - 1 << ", " << list(layerTp)
+    << ");   % -1 waypoint, -2 padding\n"
+    << "array[1.." << NO << ", 0.." << P - 1 << "] of int: slot = array2d(1.." << NO << ", 0.." << P - 1 << ", " << list(slot)
+    << ");   % layer of each timepoint\n"
+    << "array[1.." << NO << "] of int: order_horizon = " << list(horizon) << ";\n"
     << "array[0.." << std::max(0, K - 2) << "] of var 0..H: gap;\n"
-    << "constraint tau[layer_tp[0]] = 0;\n"
-    << "constraint forall (k in 0.." << K - 2 << ") (tau[layer_tp[k + 1]] = tau[layer_tp[k]] + gap[k]);\n";
+    << "constraint lt[0] = 0;\n"
+    << "constraint forall (k in 0.." << K - 2 << ") (lt[k + 1] = lt[k] + gap[k]);\n"
+    << "constraint forall (p in 0.." << P - 1 << ") (tau[p] = lt[slot[order, p]]);\n"
+    << "constraint lt[" << K - 1 << "] <= order_horizon[order];\n"
+    << "constraint forall (o in 1.." << NO << ", k in 1.." << K - 1 << " where layer_tp[o, k] = -2) (order = o -> (gap[k - 1] = 0 /\\\n"
+    << "  forall (a in 1.." << A << ") (pos[a, k] = pos[a, k - 1])));\n";
+  // Waypoint relations (a chain between two layers) hold by the layer order; only the mission's own.
   for (const auto& r : in.relations) {
+    if (r.lhs >= P || r.rhs >= P) continue;
     switch (r.kind) {
       case cp::ModelRelation::Kind::Less: o << fmt::format("constraint tau[{}] + 1 <= tau[{}];\n", r.lhs, r.rhs); break;
       case cp::ModelRelation::Kind::LessEqual: o << fmt::format("constraint tau[{}] <= tau[{}];\n", r.lhs, r.rhs); break;
@@ -151,19 +213,25 @@ std::string exportMiniZinc(const ModelInstance& in, Diagnostics& diags) {
   }
 
   // Routes: positions, presence, transport capacity, leg timing, occupancy, used.
-  std::vector<int> reqLoc, reqFirst, reqLast;
-  for (const auto& req : in.requirements) {
-    reqLoc.push_back(req.location);
-    reqFirst.push_back(in.layerOf(req.from));
-    reqLast.push_back(in.layerOf(req.to));
-  }
+  std::vector<int> reqLoc, reqFirst, reqLast;  // reqFirst/reqLast: orders x requirements
+  for (const auto& req : in.requirements) reqLoc.push_back(req.location);
+  for (const auto& ord : model.orders)
+    for (const auto& req : ord->requirements) {
+      reqFirst.push_back(ord->layerOf(req.from));
+      reqLast.push_back(ord->layerOf(req.to));
+    }
   o << "\n% --- routes: position of every agent at every layer\n"
     << "array[1.." << A << ", 0.." << K - 1 << "] of var 0.." << L - 1 << ": pos;\n"
     << "array[1.." << R << "] of int: req_location = " << list(reqLoc) << ";\n"
-    << "array[1.." << R << "] of int: req_first = " << list(reqFirst) << ";   % first layer\n"
-    << "array[1.." << R << "] of int: req_last = " << list(reqLast) << ";    % last layer\n"
+    << "array[1.." << NO << ", 1.." << R << "] of int: req_first = array2d(1.." << NO << ", 1.." << R << ", " << list(reqFirst)
+    << ");   % first layer per order\n"
+    << "array[1.." << NO << ", 1.." << R << "] of int: req_last = array2d(1.." << NO << ", 1.." << R << ", " << list(reqLast)
+    << ");    % last layer per order\n"
     << "constraint forall (a in 1.." << A << ") (pos[a, 0] = agent_start[a]);\n"
-    << "constraint forall (a in 1.." << A << ") (redplan_route_presence(col(x, a), row(pos, a), req_location, req_first, req_last));\n";
+    << "% one presence row per (order, requirement): it binds only under its order\n"
+    << "constraint forall (a in 1.." << A << ") (redplan_route_presence([x[r, a] /\\ order = o | o in 1.." << NO << ", r in 1.." << R
+    << "], row(pos, a),\n  [req_location[r] | o in 1.." << NO << ", r in 1.." << R << "], [req_first[o, r] | o in 1.." << NO
+    << ", r in 1.." << R << "], [req_last[o, r] | o in 1.." << NO << ", r in 1.." << R << "]));\n";
   std::vector<int> demand, capacity;
   for (int a = 0; a < A; ++a) {
     const auto& ty = in.types[static_cast<std::size_t>(agentType[static_cast<std::size_t>(a)])];
@@ -190,23 +258,26 @@ std::string exportMiniZinc(const ModelInstance& in, Diagnostics& diags) {
     << "constraint forall (k in 0.." << K - 2 << ") (\n"
     << "  redplan_transport_capacity([pos[a, k] | a in 1.." << A << "], [pos[a, k + 1] | a in 1.." << A << "], " << L
     << ", demand, capacity) /\\\n"
-    << "  redplan_leg_timing([pos[a, j] | a in 1.." << A << ", j in 0..k + 1], gap[k], [tau[layer_tp[j]] | j in 0..k + 1], k, " << L
+    << "  redplan_leg_timing([pos[a, j] | a in 1.." << A << ", j in 0..k + 1], gap[k], [lt[j] | j in 0..k + 1], k, " << L
     << ", agent_type, agent_mobile, travel, " << real(sem.rhoCoalitionSeconds()) << ", " << real(sem.rhoAgentSeconds()) << ", "
     << (sem.rho == cp::RhoVariant::Upstream ? 1 : 0) << "));\n";
   o << "% occupancy: requirements active at one layer at different locations share the pool\n";
+  for (int ord = 0; ord < NO; ++ord)
   for (int k = 0; k < K; ++k)
     for (int t = 0; t < T; ++t) {
       std::vector<std::string> perLocation;
       for (int l = 0; l < L; ++l) {
         std::vector<std::string> here;
         for (int r = 0; r < R; ++r)
-          if (reqLoc[static_cast<std::size_t>(r)] == l && reqFirst[static_cast<std::size_t>(r)] <= k && k <= reqLast[static_cast<std::size_t>(r)])
+          if (reqLoc[static_cast<std::size_t>(r)] == l && reqFirst[static_cast<std::size_t>(ord * R + r)] <= k &&
+              k <= reqLast[static_cast<std::size_t>(ord * R + r)])
             here.push_back(fmt::format("count[{}, {}]", r + 1, t + 1));
         if (here.size() == 1) perLocation.push_back(here[0]);
         else if (here.size() > 1) perLocation.push_back(fmt::format("max([{}])", fmt::join(here, ", ")));
       }
       if (perLocation.size() > 1)
-        o << fmt::format("constraint {} <= {};\n", fmt::join(perLocation, " + "), pool[static_cast<std::size_t>(t)]);
+        o << fmt::format("constraint {}{} <= {}{};\n", NO > 1 ? fmt::format("order = {} -> (", ord + 1) : "",
+                         fmt::join(perLocation, " + "), pool[static_cast<std::size_t>(t)], NO > 1 ? ")" : "");
     }
   std::vector<int> startReq;
   for (const auto& req : in.requirements) startReq.push_back(req.start ? 1 : 0);
@@ -323,7 +394,7 @@ std::string exportMiniZinc(const ModelInstance& in, Diagnostics& diags) {
     << "% E_max = " << real(in.eMaxKwh) << " kWh (" << in.eMaxRule << ")\n"
     << "array[1.." << A << "] of float: power = " << reals(watts) << ";   % W\n"
     << "var 0.." << clipInt(eMax) << ": e;\n"
-    << "constraint redplan_energy_bound(used, tau[layer_tp[" << K - 1 << "]], e, power, " << real(scale) << ");\n"
+    << "constraint redplan_energy_bound(used, lt[" << K - 1 << "], e, power, " << real(scale) << ");\n"
     << "\n% --- cost = sign(alpha) e + sum_r round(beta res / R) + round(epsilon res / S) saf\n"
     << "var int: cost = " << (sem.alpha >= 0 ? "" : "-") << "e + " << static_cast<long long>(bcoef) * R << " + " << ecoef << " * saf;\n"
     << "solve minimize cost;\n\n";
@@ -342,9 +413,10 @@ std::string exportMiniZinc(const ModelInstance& in, Diagnostics& diags) {
     << "float: e_max_kwh = " << real(in.eMaxKwh) << ";\n\n";
   const std::string safExpr = safExact.empty() ? std::string("1.0") : fmt::format("min([{}])", fmt::join(safExact, ",\n    "));
   o << "output [\"score: \", show_float(0, 9, " << real(sem.alpha) << " * (sum (a in 1.." << A
-    << ") (power[a] * bool2float(fix(used[a]))) * int2float(fix(tau[layer_tp[" << K - 1 << "]])) / 3.6e6) / e_max_kwh + "
+    << ") (power[a] * bool2float(fix(used[a]))) * int2float(fix(lt[" << K - 1 << "])) / 3.6e6) / e_max_kwh + "
     << real(sem.beta) << " + " << real(sem.epsilon) << " *\n    " << safExpr << "), \"\\n\",\n";
   o << "        \"cost: \", show_float(0, 9, int2float(fix(cost)) / " << real(res) << "), \"\\n\",\n"
+    << "        \"order: \", show(fix(order)), \"\\n\",\n"
     << "        \"times:\"] ++ [\" \" ++ timepoint_name[p] ++ \"=\" ++ show(fix(tau[p])) | p in 0.." << P - 1 << "] ++ [\"\\n\"] ++\n"
     << "       [\"agent \" ++ show(a) ++ \":\" ++ concat([\" \" ++ location_name[fix(pos[a, k])] | k in 0.." << K - 1
     << "]) ++ \"\\n\" | a in 1.." << A << "];\n";

@@ -24,6 +24,9 @@ struct ExportArgs {
   std::string out;
   int psiMobile = 0;
   int psiImmobile = 0;
+  int waypoints = -1;     ///< model.waypoints (-1: what solve's deepening ends with)
+  int maxOrders = -1;     ///< model.max-orders (-1: solve's default)
+  double timeLimit = -1;  ///< search.time-limit of the run that finds the waypoint count (-1: solve's default)
 };
 
 /// The directory of `out` exists and is writable (checked before any long work).
@@ -69,11 +72,15 @@ ExitCode runExport(const ExportArgs& args) {
   request.options.model.psiImmobile = args.psiImmobile;
   if (args.mission.minActivity > 0) request.options.model.semantics.minActivitySeconds = args.mission.minActivity;
   if (args.mission.metric != "auto") request.options.model.semantics.distance = load->mission.metric;
+  request.options.model.waypoints = args.waypoints;
+  if (args.maxOrders >= 0) request.options.model.maxOrders = args.maxOrders;
+  if (args.timeLimit >= 0) request.options.search.timeLimitSeconds = args.timeLimit;
   const Loaded loaded = loadMission(request);
   std::cerr << loaded.diagnostics.format();
   if (!loaded.ok()) return ExitCode::BadInput;
   Diagnostics exportDiags;
-  const std::string text = exportMiniZinc(*loaded.instance, exportDiags);
+  const MiniZincExport model = exportModelOf(loaded, request.options, &std::cerr);
+  const std::string text = exportMiniZinc(model, exportDiags);
   std::cerr << exportDiags.format();
   if (text.empty()) return ExitCode::BadInput;
   Diagnostics io;
@@ -94,6 +101,15 @@ const CommandRegistration kRegistration(35, [](CLI::App& root, ExitCode& code) {
       ->capture_default_str();
   cmd->add_option("--psi-immobile", args->psiImmobile, "immobile agents beyond the minimal composition, per requirement")
       ->capture_default_str();
+  cmd->add_option("--waypoints", args->waypoints,
+                  "waypoint layers per gap (-1: as many as redplan solve's lone-carrier deepening ends with, found by "
+                  "running its search once where the lemma applies; else none)")
+      ->capture_default_str()
+      ->check(CLI::Range(-1, 64));
+  cmd->add_option("--max-orders", args->maxOrders,
+                  "cover every timepoint order when there are at most this many, as model.max-orders (default: solve's)")
+      ->check(CLI::Range(0, 100000));
+  cmd->add_option("--time-limit", args->timeLimit, "time limit [s] of that search (default: solve's)")->check(CLI::Range(0.0, 1e9));
   cmd->callback([args, &code] { code = runExport(*args); });
 });
 

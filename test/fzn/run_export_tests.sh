@@ -4,38 +4,29 @@
 #     best solution equals the cost of `redplan solve --strategy bab` within 1e-6 where redplan
 #     proves optimality, and it is UNSATISFIABLE where redplan proves infeasibility;
 #   - the FlatZinc compiled for redplan calls the redplan_ globals (no silent decomposition);
-#   - `minizinc --solver gecode` through share/minizinc/redplan/decomposition agrees too, on the
-#     missions listed in GECODE_MISSIONS (docs/embedding.md "Limits": Gecode's float linear
-#     overflows on the long-horizon Weibull hazards of relay-three-sites and infeasible-in-time);
+#   - the export's header names the restrictions redplan solve names;
+#   - `minizinc --solver gecode` through share/minizinc/redplan/decomposition agrees too;
 #   - a bad output path is refused at once with exit 2 and leaves no file.
 # Usage: run_export_tests.sh SOURCE_DIR BUILD_DIR
 set -u
 src=$1 build=$2
 export MZN_SOLVER_PATH=$build/share/minizinc/solvers-build
-GECODE_MISSIONS="one-rover-one-payload two-sites-two-payloads two-rovers-image carriers-too-few no-carrier"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 status=0
 command -v minizinc >/dev/null || { echo "minizinc not installed (scripts/install-deps.sh)"; exit 1; }
 
 # agree NAME WHAT REDPLAN_STATUS REDPLAN_COST MINIZINC_OUTPUT_FILE
-# The export is the layered model itself, so a restricted answer of redplan (one leg per gap) is
-# the answer the export must give too, unless the mission allows several timepoint orders:
-# redplan solve searches them all, the export writes one (docs/embedding.md "Limits"), so those
-# missions (PARTIAL_ORDER) are skipped.
-# Likewise redplan solve adds waypoint layers (several legs per gap) where the lone-carrier lemma
-# asks for them, and the export writes one leg per gap: missions whose optimum needs more legs
-# (SEVERAL_LEGS) are skipped; on the others the extra legs do not change the optimum, which the
-# comparison below checks.
-PARTIAL_ORDER="partial-order-visits-a partial-order-visits-b"
-SEVERAL_LEGS="ferry-three-basecamps"
+# The export covers what redplan solve searches (every timepoint order it searches, the waypoint
+# layers its deepening ends with) and names the same restrictions, so a proved answer of redplan,
+# restricted or not, is the answer the export must give: the same optimum within 1e-6, or
+# unsatisfiable. A plan the export admits but redplan's model does not (an invalid one) would
+# show as a better score.
 agree() {
   local name=$1 what=$2 st=$3 cost=$4 out=$5
-  case " $PARTIAL_ORDER " in *" $name "*) echo "skip $name ($what): several timepoint orders, the export writes one"; return ;; esac
-  case " $SEVERAL_LEGS " in *" $name "*) echo "skip $name ($what): the optimum needs several legs per gap, the export writes one"; return ;; esac
   case "$st" in
-    optimal-under-restriction) grep -q '"timepoint-order"' "$tmp/$name.json" || st=optimal ;;
-    infeasible-under-restriction) grep -q '"timepoint-order"' "$tmp/$name.json" || st=infeasible ;;
+    optimal-under-restriction) st=optimal ;;
+    infeasible-under-restriction) st=infeasible ;;
   esac
   if [ "$st" = optimal ]; then
     local score
@@ -51,7 +42,7 @@ agree() {
     if grep -q "=====UNSATISFIABLE=====" "$out"; then echo "ok   $name ($what): unsatisfiable = redplan infeasible"
     else echo "FAIL $name ($what): not unsatisfiable (redplan: infeasible)"; head -5 "$out"; status=1; fi
   else
-    echo "skip $name ($what): redplan did not prove its answer ($st)"
+    echo "FAIL $name ($what): redplan did not prove its answer ($st); every tiny mission is proved in seconds"; status=1
   fi
 }
 
@@ -62,6 +53,10 @@ for mission in "$src"/missions/tiny/*.xml; do
   cost=$(sed -n 's/^ *"cost": \(-\{0,1\}[0-9][0-9.e+-]*\),\{0,1\}$/\1/p' "$tmp/$name.json" | head -1)
   "$build/redplan" export-mzn "$mission" -o "$tmp/$name.mzn" 2>"$tmp/$name.export.err" \
     || { echo "FAIL $name: export-mzn failed"; cat "$tmp/$name.export.err"; status=1; continue; }
+  # The header names the restrictions redplan solve names (ids of cp/model/restrictions.hpp).
+  want=$(sed -n 's/^ *"id": "\([a-z-]*\)",\{0,1\}$/\1/p' "$tmp/$name.json" | sort -u | tr '\n' ' ')
+  have=$(sed -n '/^% Restrictions/,/^include/s/^%   \([a-z][a-z-]*\): .*/\1/p' "$tmp/$name.mzn" | sort -u | tr '\n' ' ')
+  if [ "$want" != "$have" ]; then echo "FAIL $name: the export names restrictions '$have', redplan solve '$want'"; status=1; fi
   minizinc --solver redplan -c "$tmp/$name.mzn" --fzn "$tmp/$name.fzn" --ozn "$tmp/$name.ozn" 2>/dev/null
   # A model the MiniZinc compiler already finds inconsistent (an unprovidable requirement: no
   # admissible composition) compiles to one false constraint; there is no call to look for.
@@ -81,12 +76,9 @@ for mission in "$src"/missions/tiny/*.xml; do
   done
   timeout 300 minizinc --solver redplan "$tmp/$name.mzn" >"$tmp/$name.redplan.out" 2>&1
   agree "$name" "minizinc --solver redplan" "$st" "$cost" "$tmp/$name.redplan.out"
-  case " $GECODE_MISSIONS " in
-    *" $name "*)
-      timeout 300 minizinc --solver gecode -I "$src/share/minizinc/redplan/decomposition" "$tmp/$name.mzn" \
-        >"$tmp/$name.gecode.out" 2>&1
-      agree "$name" "minizinc --solver gecode, decompositions" "$st" "$cost" "$tmp/$name.gecode.out" ;;
-  esac
+  timeout 300 minizinc --solver gecode -I "$src/share/minizinc/redplan/decomposition" "$tmp/$name.mzn" \
+    >"$tmp/$name.gecode.out" 2>&1
+  agree "$name" "minizinc --solver gecode, decompositions" "$st" "$cost" "$tmp/$name.gecode.out"
 done
 
 # A missing output directory: exit 2 at once, no file.

@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// exportModelOf: the layered models `redplan solve` searches, for the MiniZinc export. It asks
+// the same functions solve asks (timepoint orders, waypoint layers, restrictions, and solve
+// itself for the count its waypoint deepening ends with), so the two cannot drift apart.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <ostream>
+
+#include "cp/model/restrictions.hpp"
+#include "cp/model/timepoint_order.hpp"
+#include "cp/model/waypoints.hpp"
+#include "redplan/minizinc.hpp"
+#include "search/solve.hpp"
+
+namespace redplan {
+namespace {
+
+bool named(const std::vector<cp::SearchRestriction>& rs, const std::string& id) {
+  return std::any_of(rs.begin(), rs.end(), [&](const cp::SearchRestriction& r) { return r.id == id; });
+}
+
+/// The leg entries of solve's answer replace the export's own (solve may have proved them away).
+void takeLegRestrictions(std::vector<cp::SearchRestriction>& own, const std::vector<cp::SearchRestriction>& solved) {
+  auto leg = [](const cp::SearchRestriction& r) { return r.id == "one-leg-per-gap" || r.id == "legs-per-gap"; };
+  own.erase(std::remove_if(own.begin(), own.end(), leg), own.end());
+  for (const auto& r : solved)
+    if ((leg(r) || r.id == "horizon-cap") && !named(own, r.id)) own.push_back(r);
+}
+
+}  // namespace
+
+MiniZincExport exportModelOf(const Loaded& loaded, const PlannerOptions& options, std::ostream* progress) {
+  MiniZincExport out;
+  const auto& base = loaded.instance;
+  if (!base) return out;
+  // Timepoint orders: as solve, every linear extension when there are at most model.max-orders.
+  const cp::TimepointOrder order = cp::timepointOrderOf(*base);
+  const int maxOrders = options.model.maxOrders;
+  const auto count = order.countExtensions(static_cast<std::uint64_t>(std::max(1, maxOrders)) + 1);
+  std::vector<std::shared_ptr<const ModelInstance>> orders;
+  cp::OrderCoverage coverage;
+  if (count > 1 && count <= static_cast<std::uint64_t>(maxOrders)) {
+    order.forEachExtension([&](const std::vector<int>& classOrder) {
+      auto copy = std::make_shared<ModelInstance>(*base);
+      copy->layerOrder = order.layerOrder(classOrder);
+      orders.push_back(std::move(copy));
+      return true;
+    });
+    coverage.allExtensions = true;
+  } else {
+    orders.push_back(base);
+  }
+  out.restrictions = cp::searchRestrictions(*base, coverage);
+
+  int waypoints = options.model.waypoints;
+  if (waypoints < 0) {
+    // Solve deepens only where the lone-carrier lemma bounds the legs; its count depends on the
+    // plans it finds, so ask it.
+    bool loneCarrier = named(out.restrictions, "one-leg-per-gap");
+    for (const auto& o : orders) loneCarrier = loneCarrier && cp::loneCarrierWaypoints(*o, 0.0) >= 0;
+    waypoints = 0;
+    if (loneCarrier && loaded.mission) {
+      PlannerOptions so = options;
+      so.search.strategy = search::Strategy::Bab;
+      if (progress)
+        *progress << fmt::format("export-mzn: running redplan's search (bab, time limit {} s) for the waypoint layers "
+                                 "its lone-carrier deepening ends with\n", so.search.timeLimitSeconds);
+      const auto solved = search::solve(loaded.mission, so);
+      waypoints = solved.stats.waypoints;
+      takeLegRestrictions(out.restrictions, solved.restrictions);
+      out.searched = true;
+    }
+  } else if (waypoints > 0) {
+    for (auto& r : out.restrictions)
+      if (r.id == "one-leg-per-gap") {
+        r.id = "legs-per-gap";
+        r.text = fmt::format("at most {} legs per agent between consecutive timepoints ({} waypoint layers per gap, "
+                             "model.waypoints)", waypoints + 1, waypoints);
+      }
+  }
+  out.waypoints = waypoints;
+  for (auto& o : orders) {
+    o = cp::withWaypoints(o, waypoints);
+    if (!named(out.restrictions, "horizon-cap") && !cp::horizonLemmaHolds(*o))
+      out.restrictions.push_back(cp::horizonRestriction(*o));
+  }
+  out.orders = std::move(orders);
+  return out;
+}
+
+}  // namespace redplan
