@@ -34,6 +34,15 @@ predicate redplan_transport_capacity(array[int] of var int: from, array[int] of 
        sum (a in 1..A where dm[(d - 1) * A + a] != 0) (dm[(d - 1) * A + a] * bool2int(f[a] = l /\ t[a] = l2))
        <= sum (a in 1..A where cp[(d - 1) * A + a] != 0) (cp[(d - 1) * A + a] * bool2int(f[a] = l /\ t[a] = l2)));
 
+% ln(x) as a variable declared in [lo, hi] (lo, hi a little wider than the exact range, so that
+% outward rounding cannot empty it). MiniZinc 2.6 declares the result of float_ln without bounds
+% (they become float_le constraints), so a linear term over it would be unbounded in the
+% FlatZinc, and Gecode's float linear refuses it ("Float::linear: Number out of limits"). Two
+% inequalities define nothing, so this variable keeps its domain and every term over it is
+% bounded. (Only here: a variable that defines nothing is one more for the solver to branch on.)
+function var float: redplan_ln_within(var float: x, float: lo, float: hi) =
+  let { var lo..hi: y; constraint ln(x) <= y /\ ln(x) >= y; } in y;
+
 % A float in [0, 1] (probabilities): bounding every intermediate keeps float solvers finite.
 function var 0.0..1.0: redplan_unit(var float: x) = let { var 0.0..1.0: y; constraint y = x; } in y;
 
@@ -61,7 +70,7 @@ function var float: redplan_weibull_hazard(var int: t, float: eta, float: beta) 
   let { int: lo = max(1, lb(t)); int: hi = max(1, ub(t));
         var lo..hi: tp = max(t, 1);
         % domains widened by a little so that rounding of ln/exp never makes them inconsistent
-        var (ln(int2float(lo) / eta) - 1e-9)..(ln(int2float(hi) / eta) + 1e-9): lt = ln(int2float(tp) / eta);
+        var float: lt = redplan_ln_within(int2float(tp) / eta, ln(int2float(lo) / eta) - 1e-9, ln(int2float(hi) / eta) + 1e-9);
         float: hmax = pow(int2float(hi) / eta, beta) * (1.0 + 1e-9) + 1e-9;
         var 0.0..hmax: hz = exp(beta * lt);
         var 0.0..hmax: h;
@@ -77,7 +86,7 @@ function var 0.0..1.0: redplan_ipow(var 0.0..1.0: x, int: k) =
 % finite (the error is below 1e-12^e).
 function var 0.0..1.0: redplan_fpow(var 0.0..1.0: x, float: e) =
   let { var 1e-12..1.0: xp = max(x, 1e-12);
-        var ln(1e-12)..0.0: lx = ln(xp); }
+        var float: lx = redplan_ln_within(xp, ln(1e-12) * (1.0 + 1e-9), 1e-9); }
   in redplan_unit(exp(e * lx));
 
 % Product of probabilities, each partial product bounded to [0, 1].
