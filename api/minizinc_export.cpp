@@ -60,6 +60,12 @@ std::string exportMiniZinc(const MiniZincExport& model, Diagnostics& diags) {
     diags.error(where, "export-mzn does not cover allow-partial (every requirement is satisfied in the export)");
     return {};
   }
+  if (std::any_of(in.agents.begin(), in.agents.end(), [](const cp::ModelAgent& a) { return a.startGroup >= 0; })) {
+    // redplan_leg_timing has no argument for agents that start docked (one coalition until they move).
+    diags.error(where, "export-mzn does not cover <start-coalition/> (agents that start docked): the leg timing "
+                       "global charges every start stay as a coalition of its own");
+    return {};
+  }
   if (in.layerOrder.empty() || in.requirements.empty()) {
     diags.error(where, "export-mzn: the mission has no requirements: there is nothing to plan");
     return {};
@@ -288,7 +294,7 @@ std::string exportMiniZinc(const MiniZincExport& model, Diagnostics& diags) {
     << " \\/ exists (k in 0.." << K - 2 << ") (pos[a, k] != pos[a, k + 1])));\n";
 
   // Symmetry breaking as redplan posts it (model.symmetry-breaking): of two interchangeable agents
-  // (same type, same start) the first has the lexicographically larger assignments-then-positions
+  // (same type, same start, same start group) the first has the lexicographically larger assignments-then-positions
   // row, chained to the next such agent. Every plan has a permutation that satisfies it, at the
   // same cost; stock solvers need it most (relay-three-sites 54 s -> 4 s with Gecode).
   if (in.options.symmetryBreaking) {
@@ -299,7 +305,7 @@ std::string exportMiniZinc(const MiniZincExport& model, Diagnostics& diags) {
       for (int b = a + 1; b < A; ++b) {
         const auto& p = in.agents[static_cast<std::size_t>(a)];
         const auto& q = in.agents[static_cast<std::size_t>(b)];
-        if (p.type != q.type || p.start != q.start) continue;
+        if (p.type != q.type || p.start != q.start || p.startGroup != q.startGroup) continue;
         o << fmt::format("constraint lex_lesseq(agent_row({}), agent_row({}));\n", b + 1, a + 1);
         break;
       }
