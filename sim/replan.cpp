@@ -3,6 +3,7 @@
 #include "sim/replan.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <map>
 
 #include "cp/plan/plan_index.hpp"
@@ -73,7 +74,11 @@ ReplannedRun replanRun(const std::shared_ptr<const cp::Mission>& original, const
       for (std::size_t i = 0; i < active.requirements.size(); ++i) decide(i, holds(active.requirements[i], br[i]));
       break;
     }
-    const double tb = std::max(origin, br[first].time);
+    // The team re-plans at the first whole second after the break: the solver's times are whole
+    // seconds (docs/design/model.md "Resolution"), and a remainder whose clock started at a
+    // fractional moment would turn the plan's whole-second durations (an exact duration in
+    // particular) into fractional ones no integer time meets.
+    const double tb = std::ceil(std::max(origin, br[first].time));
     ExecutionState state;
     state.time = tb - origin;
     for (std::size_t i = 0; i < active.requirements.size(); ++i) {

@@ -10,6 +10,7 @@
 #include "cp/mission/mission_writer.hpp"
 #include "cp/plan/plan_index.hpp"
 #include "cp/plan/verifier.hpp"
+#include "search/solve.hpp"
 #include "sim/remaining_mission.hpp"
 #include "sim_test_support.hpp"
 
@@ -111,7 +112,21 @@ TEST_CASE("remaining mission: carried payloads, groups travelling on together st
   REQUIRE(plain.mission);
   const auto report = cp::verifyPlan(*plain.mission, rem.rest, rem.rest.options);
   CHECK(report.count(cp::ViolationKind::Reconfiguration) >= 1);
-  CHECK(cp::verifyPlan(*rem.mission, rem.rest, rem.rest.options).valid());
+  const auto restReport = cp::verifyPlan(*rem.mission, rem.rest, rem.rest.options);
+  CHECK(restReport.valid());
+  // The solver reads the marks as the verifier does: re-solved without a warm start, the
+  // remainder's optimum is no worse than the rest of the plan, and strictly better than that of
+  // the unmarked remainder, which pays the docking again.
+  search::PlannerOptions o;
+  o.search.strategy = search::Strategy::Bab;
+  o.search.timeLimitSeconds = 60;
+  const auto docked = search::solve(rem.mission, o);
+  REQUIRE(docked.best);
+  CHECK(cp::verifyPlan(*rem.mission, *docked.best, docked.best->options).valid());
+  CHECK(docked.best->cost.cost <= restReport.score.cost + 1e-6);
+  const auto loose = search::solve(plain.mission, o);
+  REQUIRE(loose.best);
+  CHECK(docked.best->cost.cost < loose.best->cost.cost - 1e-6);
 }
 
 TEST_CASE("remaining mission: the bundled simulation plans") {
