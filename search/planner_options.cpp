@@ -266,6 +266,9 @@ std::vector<OptionSpec> buildTable() {
   t.push_back(boolOpt({"model.agent-sequencing", "",
                        "an agent serving two requirements needs its travel time between them (bound)", ""},
                       REDPLAN_REF(model.agentSequencing)));
+  t.push_back(boolOpt({"model.fleet-bound", "",
+                       "bounds from the fleet's size: agents two requirements must share travel between them; energy and SAF bounded per number of used agents", ""},
+                      REDPLAN_REF(model.fleetBound)));
   t.push_back(intOpt({"model.horizon-max", "", "upper bound of every timepoint in seconds (0 = derived)", ""},
                      REDPLAN_REF(model.horizonMaxSeconds), 0, 2e9));
   t.push_back(intOpt({"model.safety-resolution", "", "SAF is an integer in [0, this]", ""},

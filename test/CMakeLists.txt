@@ -34,7 +34,7 @@ redplan_test_folder(cp/plan      redplan_plan)
 redplan_test_folder(cp/generator redplan_generator)
 redplan_test_folder(flow         redplan_flow glpk::glpk)
 redplan_test_folder(propagators  redplan_propagators)
-redplan_test_folder(cp/model     redplan_model redplan_search)  # cost_bounds_test solves too
+redplan_test_folder(cp/model     redplan_model redplan_search redplan_generator)  # cost_bounds_test solves too; fleet_bounds_test generates
 redplan_test_folder(search       redplan_search redplan_generator)
 redplan_test_folder(sim          redplan_sim)
 redplan_test_folder(app          redplan_search)

@@ -4,12 +4,14 @@
 // between them, so tau(r2.from) - tau(r1.to) >= its shortest travel l1 -> l2. Once assignments are
 // fixed this bounds the horizon before any route is branched; the per-gap leg timing only sees
 // travel between consecutive fixed positions. The same facts bound the durations that contain them
-// (propagators/layer_distance.hpp), which the reliability bound reads.
+// (propagators/layer_distance.hpp), which the reliability bound reads. The shared-travel facts
+// (cp/model/fleet_bounds.hpp: requirements that must share an agent) join them there.
 #include <gecode/minimodel.hh>
 
 #include <algorithm>
 
 #include "cp/model/cost_bounds.hpp"
+#include "cp/model/fleet_bounds.hpp"
 #include "cp/model/mission_vars.hpp"
 #include "propagators/layer_distance.hpp"
 
@@ -24,7 +26,8 @@ void MissionVars::postAgentSequencing(Home home, const IntVarArgs& durations) {
   const auto closure = travelClosureSeconds(in);
   propagators::LayerDistanceData facts;
   BoolVarArgs factBools;
-  for (int a = 0; a < in.agentCount(); ++a) {
+  postSharedTravel(home, *this, facts.facts, factBools);
+  for (int a = 0; a < in.agentCount() && in.options.agentSequencing; ++a) {
     const auto& d = closure[static_cast<std::size_t>(in.agent(a).type)];
     for (int r1 = 0; r1 < R; ++r1)
       for (int r2 = 0; r2 < R; ++r2) {

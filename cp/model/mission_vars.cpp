@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "cp/model/cost_bounds.hpp"
+#include "cp/model/fleet_bounds.hpp"
 #include "cp/model/position_value.hpp"
 #include "propagators/composition_support.hpp"
 #include "propagators/energy_bound.hpp"
@@ -60,7 +61,7 @@ MissionVars MissionVars::post(Home home, std::shared_ptr<const ModelInstance> in
   if (in.options.symmetryBreaking) v.postSymmetryBreaking(home);
   const IntVarArgs durations = v.postReliabilityAndSafety(home);
   postArrivalBounds(home, v);
-  if (in.options.agentSequencing) v.postAgentSequencing(home, durations);
+  if (in.options.agentSequencing || in.options.fleetBound) v.postAgentSequencing(home, durations);
   v.postEnergy(home, postPowerFloor(home, v));
   v.postCost(home);
   return v;
@@ -421,10 +422,9 @@ IntVarArgs MissionVars::postReliabilityAndSafety(Home home) {
 // the power of the used agents from below before they are committed.
 void MissionVars::postEnergy(Home home, IntVar powerFloor) {
   const auto& in = *instance_;
-  const auto& sem = in.options.semantics;
   std::vector<double> watts;
   for (int a = 0; a < in.agentCount(); ++a) watts.push_back(std::max(0.0, in.typeOf(a).powerWatts));
-  const double scale = std::abs(sem.alpha) * in.options.costResolution / (3.6e6 * std::max(1e-12, in.eMaxKwh));
+  const double scale = energyScale(in);
   energyTerm_ = IntVar(home, 0, Int::Limits::max);
   propagators::energyBound(home, used_, horizon_, energyTerm_, watts, scale, powerFloor);
 }
@@ -436,19 +436,19 @@ void MissionVars::postCost(Home home) {
   const int R = in.requirementCount();
   const double res = in.options.costResolution;
   const int bcoef = R > 0 ? static_cast<int>(std::lround(sem.beta * res / R)) : 0;
-  const int ecoef = static_cast<int>(std::lround(sem.epsilon * res / in.options.safetyResolution));
-  IntArgs coef;
-  IntVarArgs vars;
-  coef << (sem.alpha >= 0 ? 1 : -1);
-  vars << energyTerm_;
+  const int ecoef = safetyCostCoefficient(in);
+  IntArgs satCoef;
+  IntVarArgs sats;
   for (int r = 0; r < R; ++r) {
-    coef << bcoef;
-    vars << channel(home, satisfied_[r]);
+    satCoef << bcoef;
+    sats << channel(home, satisfied_[r]);
   }
-  coef << ecoef;
-  vars << safety_;
+  IntVar satTerm(home, Int::Limits::min, Int::Limits::max);
+  linear(home, satCoef, sats, IRT_EQ, satTerm);
   cost_ = IntVar(home, Int::Limits::min, Int::Limits::max);
-  linear(home, coef, vars, IRT_EQ, cost_);
+  linear(home, IntArgs({sem.alpha >= 0 ? 1 : -1, 1, ecoef}), IntVarArgs({energyTerm_, satTerm, safety_}), IRT_EQ, cost_);
+  // Energy and SAF bounded together per number of used agents (cp/model/fleet_bounds.hpp).
+  postFleetProfile(home, *this, satTerm);
 }
 
 double MissionVars::realCost() const {

@@ -22,6 +22,8 @@ struct ModelOptions {
   int psiImmobile = 0;           ///< ψ_¬m: same for immobile agents
   bool symmetryBreaking = true;  ///< lex-order interchangeable agents (same type, same start)
   bool agentSequencing = true;   ///< travel between two requirements one agent serves bounds their times
+  /// Shared-travel facts and the fleet profile (cp/model/fleet_bounds.hpp): bounds from the fleet's size.
+  bool fleetBound = true;
   int horizonMaxSeconds = 0;     ///< upper bound on every timepoint [s]; 0: derived (docs/design/model.md)
   int safetyResolution = 100000; ///< SAF is an integer in [0, safetyResolution]
   /// Restriction SAF >= this (0 = none); `redplan pareto` tightens it point by point, so

@@ -1,0 +1,392 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Shared travel and the fleet profile (see the header).
+#include "cp/model/fleet_bounds.hpp"
+
+#include <gecode/minimodel.hh>
+
+#include <algorithm>
+#include <cmath>
+
+#include "cp/model/cost_bounds.hpp"
+#include "cp/model/mission_vars.hpp"
+#include "propagators/reliability_bound.hpp"
+
+namespace redplan::cp {
+
+using namespace Gecode;
+
+namespace {
+
+/// The shortest a requirement may last [s] (as the model posts it: min-activity, at least 1 s).
+long long minActivitySeconds(const ModelInstance& in) {
+  return std::max(1LL, static_cast<long long>(std::ceil(in.options.semantics.minActivitySeconds - 1e-9)));
+}
+
+/// Compositions of r that fit the pools (every type t at most pool[t]).
+std::vector<const std::vector<int>*> fitting(const ModelRequirement& q, const std::vector<int>& pool) {
+  std::vector<const std::vector<int>*> out;
+  for (const auto& c : q.compositions) {
+    bool ok = true;
+    for (std::size_t t = 0; ok && t < c.size(); ++t) ok = c[t] <= pool[t];
+    if (ok) out.push_back(&c);
+  }
+  return out;
+}
+
+bool profileApplies(const ModelInstance& in) {
+  const auto& sem = in.options.semantics;
+  return in.options.fleetBound && !sem.allowPartial && sem.alpha >= 0 && safetyCostCoefficient(in) <= 0;
+}
+
+}  // namespace
+
+double energyScale(const ModelInstance& in) {
+  return std::abs(in.options.semantics.alpha) * in.options.costResolution / (3.6e6 * std::max(1e-12, in.eMaxKwh));
+}
+
+int safetyCostCoefficient(const ModelInstance& in) {
+  return static_cast<int>(std::lround(in.options.semantics.epsilon * in.options.costResolution / in.options.safetyResolution));
+}
+
+std::vector<SharedTravel> sharedTravel(const ModelInstance& in, const std::vector<int>& usedPool, long long& budget) {
+  const int R = in.requirementCount(), L = in.locationCount();
+  const auto closure = travelClosureSeconds(in);
+  const auto all = in.agentsPerType();
+  const long long cap = static_cast<long long>(std::max(0, in.horizonMax)) + 1;
+  std::vector<std::vector<const std::vector<int>*>> fitAll, fitUsed;
+  for (const auto& q : in.requirements) {
+    fitAll.push_back(fitting(q, all));
+    fitUsed.push_back(fitting(q, usedPool));
+  }
+  std::vector<SharedTravel> out;
+  for (int r1 = 0; r1 < R && budget > 0; ++r1)
+    for (int r2 = 0; r2 < R && budget > 0; ++r2) {
+      const auto& q1 = in.requirement(r1);
+      const auto& q2 = in.requirement(r2);
+      if (r1 == r2 || q1.location == q2.location || in.layerOf(q1.to) > in.layerOf(q2.from)) continue;
+      // Agents of a start requirement need not be used: only the whole pool forces sharing then.
+      const bool withStart = q1.start || q2.start;
+      const auto& pool = withStart ? all : usedPool;
+      const auto& c1s = q1.start ? fitAll[static_cast<std::size_t>(r1)] : fitUsed[static_cast<std::size_t>(r1)];
+      const auto& c2s = q2.start ? fitAll[static_cast<std::size_t>(r2)] : fitUsed[static_cast<std::size_t>(r2)];
+      if (c1s.empty() || c2s.empty()) continue;  // no plan satisfies both: nothing to say here
+      long long best = cap;
+      const std::size_t link = static_cast<std::size_t>(q1.location * L + q2.location);
+      for (const auto* c1 : c1s) {
+        for (const auto* c2 : c2s) {
+          --budget;
+          long long need = 0;
+          for (std::size_t t = 0; t < c1->size(); ++t)
+            if ((*c1)[t] + (*c2)[t] > pool[t]) need = std::max<long long>(need, closure[t][link]);
+          best = std::min(best, need);
+          if (best == 0) break;
+        }
+        if (best == 0) break;
+      }
+      if (best > 0) out.push_back({r1, r2, static_cast<int>(std::min(best, cap))});
+    }
+  return out;
+}
+
+
+std::vector<LayerFact> occupancyTravel(const ModelInstance& in, const std::vector<int>& usedPool, long long& budget) {
+  const int R = in.requirementCount(), L = in.locationCount(), K = in.layerCount(), T = in.typeCount();
+  const auto closure = travelClosureSeconds(in);
+  const long long cap = static_cast<long long>(std::max(0, in.horizonMax)) + 1;
+  // Classes of types an agent of which may replace one another here: each type, all mobile
+  // types, all immobile types (a composition alternative between types counts in the class).
+  std::vector<std::vector<int>> classes;
+  std::vector<int> mobile, immobile;
+  for (int t = 0; t < T; ++t) {
+    classes.push_back({t});
+    (in.types[static_cast<std::size_t>(t)].mobile ? mobile : immobile).push_back(t);
+  }
+  if (mobile.size() > 1) classes.push_back(mobile);
+  if (immobile.size() > 1) classes.push_back(immobile);
+  std::vector<std::vector<const std::vector<int>*>> fit;
+  for (const auto& q : in.requirements) fit.push_back(fitting(q, usedPool));
+  auto size = [](const std::vector<int>& c, const std::vector<int>& cls) {
+    long long n = 0;
+    for (int t : cls) n += c[static_cast<std::size_t>(t)];
+    return n;
+  };
+  std::vector<LayerFact> out;
+  for (int k = 0; k < K && budget > 0; ++k) {
+    // Per class and location: agents that requirements active at layer k hold there.
+    std::vector<std::vector<long long>> occ(classes.size(), std::vector<long long>(static_cast<std::size_t>(L), 0));
+    bool anyone = false;
+    for (int r = 0; r < R; ++r) {
+      const auto& q = in.requirement(r);
+      if (q.start || !in.activeAt(r, k) || fit[static_cast<std::size_t>(r)].empty()) continue;
+      for (std::size_t s = 0; s < classes.size(); ++s) {
+        long long least = -1;
+        for (const auto* c : fit[static_cast<std::size_t>(r)]) {
+          const long long n = size(*c, classes[s]);
+          least = least < 0 ? n : std::min(least, n);
+        }
+        auto& o = occ[s][static_cast<std::size_t>(q.location)];
+        o = std::max(o, least);
+        anyone = anyone || least > 0;
+      }
+    }
+    if (!anyone) continue;
+    for (int r2 = 0; r2 < R && budget > 0; ++r2) {
+      const auto& q2 = in.requirement(r2);
+      if (q2.start || in.layerOf(q2.from) <= k || fit[static_cast<std::size_t>(r2)].empty()) continue;
+      const int l2 = q2.location;
+      long long weight = cap;
+      for (const auto* c2 : fit[static_cast<std::size_t>(r2)]) {
+        long long w = 0;
+        for (std::size_t s = 0; s < classes.size(); ++s) {
+          --budget;
+          const auto& cls = classes[s];
+          long long pool = 0, held = 0;
+          for (int t : cls) pool += usedPool[static_cast<std::size_t>(t)];
+          std::vector<std::pair<long long, long long>> from;  // (travel, agents held there)
+          for (int l = 0; l < L; ++l) {
+            const long long o = occ[s][static_cast<std::size_t>(l)];
+            if (l == l2 || o == 0) continue;
+            held += o;
+            long long d = cap;
+            for (int t : cls) d = std::min<long long>(d, closure[static_cast<std::size_t>(t)][static_cast<std::size_t>(l * L + l2)]);
+            from.emplace_back(d, o);
+          }
+          // Agents r2 cannot take without one of them travelling from where it is held at k.
+          long long excess = size(*c2, cls) - (pool - held);
+          if (excess <= 0) continue;
+          std::sort(from.begin(), from.end());
+          for (const auto& [d, o] : from) {  // the excess-th nearest held agent
+            if (excess <= o) {
+              w = std::max(w, d);
+              break;
+            }
+            excess -= o;
+          }
+        }
+        weight = std::min(weight, w);
+        if (weight == 0) break;
+      }
+      if (weight > 0) out.push_back({k, in.layerOf(q2.from), static_cast<int>(std::min(weight, cap))});
+    }
+  }
+  return out;
+}
+
+TimeFloors timeFloors(const ModelInstance& in, const std::vector<SharedTravel>& facts,
+                      const std::vector<LayerFact>& layerFacts) {
+  const int K = in.layerCount();
+  TimeFloors out;
+  struct Edge {
+    int to;
+    long long w;
+  };
+  std::vector<std::vector<Edge>> edges(static_cast<std::size_t>(K));
+  auto add = [&](int a, int b, long long w) {
+    if (w <= 0) return;
+    if (a >= b) {  // same layer (or backwards): a positive distance is impossible
+      if (a == b) out.feasible = false;
+      return;
+    }
+    edges[static_cast<std::size_t>(a)].push_back({b, w});
+  };
+  for (const auto& r : in.relations)
+    if (r.kind == ModelRelation::Kind::Less) add(in.layerOf(r.lhs), in.layerOf(r.rhs), 1);
+  for (const auto& d : in.durations) add(in.layerOf(d.from), in.layerOf(d.to), std::max<long long>(1, d.min));
+  const long long act = minActivitySeconds(in);
+  for (const auto& q : in.requirements) add(in.layerOf(q.from), in.layerOf(q.to), act);
+  for (const auto& f : facts) add(in.layerOf(in.requirement(f.first).to), in.layerOf(in.requirement(f.second).from), f.seconds);
+  for (const auto& f : layerFacts) add(f.from, f.to, f.seconds);
+  // Absolute floors: a satisfied requirement starts no earlier than its agents can arrive.
+  std::vector<long long> absolute(static_cast<std::size_t>(K), 0);
+  const auto startLb = requirementStartBounds(in, earliestArrivalSeconds(in));
+  for (int r = 0; r < in.requirementCount(); ++r) {
+    auto& a = absolute[static_cast<std::size_t>(in.layerOf(in.requirement(r).from))];
+    a = std::max<long long>(a, startLb[static_cast<std::size_t>(r)]);
+  }
+  absolute[0] = 0;  // tau(layer 0) = 0 (a start bound > 0 there makes the model fail anyway)
+  auto longest = [&](int source, bool withAbsolute) {
+    std::vector<long long> dist(static_cast<std::size_t>(K), 0);
+    for (int k = source; k < K; ++k) {
+      auto& dk = dist[static_cast<std::size_t>(k)];
+      if (withAbsolute) dk = std::max(dk, absolute[static_cast<std::size_t>(k)]);
+      if (k + 1 < K) dist[static_cast<std::size_t>(k + 1)] = std::max(dist[static_cast<std::size_t>(k + 1)], dk);
+      for (const auto& e : edges[static_cast<std::size_t>(k)])
+        dist[static_cast<std::size_t>(e.to)] = std::max(dist[static_cast<std::size_t>(e.to)], dk + e.w);
+    }
+    return dist;
+  };
+  out.earliest = longest(0, true);
+  if (out.earliest.back() > in.horizonMax) out.feasible = false;
+  std::vector<std::vector<long long>> from(static_cast<std::size_t>(K));
+  for (const auto& q : in.requirements) {
+    auto& d = from[static_cast<std::size_t>(in.layerOf(q.from))];
+    if (d.empty()) d = longest(in.layerOf(q.from), false);
+    out.duration.push_back(d[static_cast<std::size_t>(in.layerOf(q.to))]);
+  }
+  return out;
+}
+
+FleetProfileTable fleetProfileTable(const ModelInstance& in, int maxEntries) {
+  FleetProfileTable table;
+  if (!profileApplies(in)) return table;
+  const auto all = in.agentsPerType();
+  const int T = in.typeCount(), K = in.layerCount();
+  // Enumerate the types that draw the most power in all (pool x watts), as many as the entry cap
+  // allows; the others count with the least power the requirements need of them.
+  std::vector<int> order;
+  for (int t = 0; t < T; ++t)
+    if (all[static_cast<std::size_t>(t)] > 0 && in.types[static_cast<std::size_t>(t)].powerWatts > 0) order.push_back(t);
+  auto total = [&](int t) { return all[static_cast<std::size_t>(t)] * in.types[static_cast<std::size_t>(t)].powerWatts; };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return total(a) > total(b); });
+  long long vectors = 1;
+  for (int t : order) {
+    if (vectors * (all[static_cast<std::size_t>(t)] + 1) > maxEntries) continue;
+    vectors *= all[static_cast<std::size_t>(t)] + 1;
+    table.types.push_back(t);
+  }
+  std::sort(table.types.begin(), table.types.end());
+  if (table.types.empty()) return table;
+  std::vector<char> enumerated(static_cast<std::size_t>(T), 0);
+  for (int t : table.types) enumerated[static_cast<std::size_t>(t)] = 1;
+  table.data.scale = energyScale(in);
+  table.data.safetyCoef = safetyCostCoefficient(in);
+  const int resolution = in.options.safetyResolution;
+  const double hMax = std::max(0, in.horizonMax);
+  long long budget = 20'000'000;  // composition-pair checks over all vectors (about a second at most)
+  std::vector<int> u(table.types.size(), 0);
+  for (long long v = 0; v < vectors; ++v) {
+    // u: the v-th vector (mixed radix over the enumerated types).
+    long long rest = v;
+    std::vector<int> pool = all;
+    for (std::size_t i = 0; i < table.types.size(); ++i) {
+      const int t = table.types[i];
+      u[i] = static_cast<int>(rest % (all[static_cast<std::size_t>(t)] + 1));
+      rest /= all[static_cast<std::size_t>(t)] + 1;
+      pool[static_cast<std::size_t>(t)] = u[i];
+    }
+    // Every non-start requirement needs a composition within u; per layer, those active at
+    // distinct locations need distinct agents.
+    bool possible = true;
+    std::vector<std::vector<const std::vector<int>*>> fit;
+    for (const auto& q : in.requirements) {
+      fit.push_back(fitting(q, q.start ? all : pool));
+      if (!q.start && fit.back().empty()) possible = false;
+    }
+    double otherWatts = 0;  // the non-enumerated types' least power
+    for (int k = 0; possible && k < K; ++k) {
+      std::vector<std::vector<int>> need(static_cast<std::size_t>(in.locationCount()), std::vector<int>(static_cast<std::size_t>(T), 0));
+      std::vector<double> watts(static_cast<std::size_t>(in.locationCount()), 0.0);
+      for (int r = 0; r < in.requirementCount(); ++r) {
+        const auto& q = in.requirement(r);
+        if (q.start || !in.activeAt(r, k)) continue;
+        double least = -1;
+        auto& n = need[static_cast<std::size_t>(q.location)];
+        for (int t = 0; t < T; ++t) {
+          int m = Int::Limits::max;
+          for (const auto* c : fit[static_cast<std::size_t>(r)]) m = std::min(m, (*c)[static_cast<std::size_t>(t)]);
+          n[static_cast<std::size_t>(t)] = std::max(n[static_cast<std::size_t>(t)], m);
+        }
+        for (const auto* c : fit[static_cast<std::size_t>(r)]) {
+          double w = 0;
+          for (int t = 0; t < T; ++t)
+            if (!enumerated[static_cast<std::size_t>(t)])
+              w += std::max(0.0, in.types[static_cast<std::size_t>(t)].powerWatts) * (*c)[static_cast<std::size_t>(t)];
+          least = least < 0 ? w : std::min(least, w);
+        }
+        watts[static_cast<std::size_t>(q.location)] = std::max(watts[static_cast<std::size_t>(q.location)], std::max(0.0, least));
+      }
+      double layerWatts = 0;
+      for (double w : watts) layerWatts += w;
+      otherWatts = std::max(otherWatts, layerWatts);
+      for (int t = 0; t < T; ++t) {
+        long long sum = 0;
+        for (const auto& n : need) sum += n[static_cast<std::size_t>(t)];
+        if (sum > pool[static_cast<std::size_t>(t)]) possible = false;
+      }
+    }
+    if (!possible) continue;
+    const auto floors = timeFloors(in, sharedTravel(in, pool, budget), occupancyTravel(in, pool, budget));
+    if (!floors.feasible) continue;
+    // SAF ceiling: per requirement its best fitting composition with every count at its cap.
+    double saf = 1.0;
+    for (int r = 0; r < in.requirementCount(); ++r) {
+      const auto& q = in.requirement(r);
+      if (q.start || q.reliability.empty()) continue;
+      const double ts = static_cast<double>(floors.earliest[static_cast<std::size_t>(in.layerOf(q.from))]);
+      const double te = static_cast<double>(floors.earliest[static_cast<std::size_t>(in.layerOf(q.to))]);
+      const double dur = static_cast<double>(floors.duration[static_cast<std::size_t>(r)]);
+      double best = 0;
+      for (const auto* c : fit[static_cast<std::size_t>(r)]) {
+        double rel = 1.0;
+        for (const auto& f : q.reliability) {
+          long long avail = 0;
+          for (int t = 0; t < T && t < static_cast<int>(f.perType.size()); ++t) {
+            const bool mobile = in.types[static_cast<std::size_t>(t)].mobile;
+            const int extra = mobile ? in.options.psiMobile : in.options.psiImmobile;
+            const int n = std::min({(*c)[static_cast<std::size_t>(t)] + std::max(0, extra), q.maxCount[static_cast<std::size_t>(t)],
+                                    pool[static_cast<std::size_t>(t)]});
+            avail += static_cast<long long>(f.perType[static_cast<std::size_t>(t)]) * std::max(n, (*c)[static_cast<std::size_t>(t)]);
+          }
+          rel *= propagators::rsub(f.required, static_cast<int>(std::min<long long>(avail, Int::Limits::max)),
+                                   f.survivalUpper(ts, hMax, te, dur));
+        }
+        best = std::max(best, rel);
+      }
+      saf = std::min(saf, best);
+    }
+    propagators::FleetProfileData::Entry e;
+    e.used = u;
+    double enumeratedWatts = 0;
+    for (std::size_t i = 0; i < table.types.size(); ++i)
+      enumeratedWatts += std::max(0.0, in.types[static_cast<std::size_t>(table.types[i])].powerWatts) * u[i];
+    // A hair below the true sum, so that a different summation order in the model never exceeds it.
+    e.watts = (enumeratedWatts + otherWatts) * (1.0 - 1e-9);
+    e.horizon = static_cast<int>(std::min<long long>(floors.earliest.back(), Int::Limits::max));
+    e.safety = static_cast<int>(std::clamp(std::floor(saf * resolution + 1e-6), 0.0, static_cast<double>(resolution)));
+    table.data.entries.push_back(std::move(e));
+  }
+  return table;
+}
+
+void postSharedTravel(Home home, const MissionVars& m, std::vector<propagators::LayerDistanceData::Fact>& facts,
+                      BoolVarArgs& active) {
+  const auto& in = m.instance();
+  if (!in.options.fleetBound) return;
+  long long budget = 5'000'000;
+  for (const auto& f : sharedTravel(in, in.agentsPerType(), budget)) {
+    const auto& q1 = in.requirement(f.first);
+    const auto& q2 = in.requirement(f.second);
+    BoolVar both = expr(home, m.satisfied()[f.first] && m.satisfied()[f.second]);
+    linear(home, IntArgs({1, -1}), IntVarArgs({m.times()[q2.from], m.times()[q1.to]}), IRT_GQ, f.seconds,
+           Reify(both, RM_IMP));
+    facts.push_back({in.layerOf(q1.to), in.layerOf(q2.from), f.seconds});
+    active << both;
+  }
+}
+
+void postFleetProfile(Home home, const MissionVars& m, IntVar satisfactionTerm) {
+  const auto& in = m.instance();
+  auto table = fleetProfileTable(in);
+  if (table.types.empty()) return;
+  if (table.data.entries.empty()) {
+    home.fail();  // no used-count vector admits a plan
+    return;
+  }
+  IntVarArgs used;
+  for (int t : table.types) {
+    BoolVarArgs ofType;
+    for (int a = 0; a < in.agentCount(); ++a)
+      if (in.agent(a).type == t) ofType << m.used()[a];
+    IntVar n(home, 0, ofType.size());
+    linear(home, ofType, IRT_EQ, n);
+    used << n;
+  }
+  const int coef = table.data.safetyCoef;
+  IntVar z(home, Int::Limits::min, Int::Limits::max);
+  linear(home, IntArgs({1, coef, -1}), IntVarArgs({m.energyTerm(), m.safety(), z}), IRT_EQ, 0);
+  // Redundant with the cost's definition, but through z the cost sees the joint bound.
+  linear(home, IntArgs({1, 1, -1}), IntVarArgs({z, satisfactionTerm, m.cost()}), IRT_EQ, 0);
+  propagators::fleetProfile(home, used, m.horizon(), m.safety(), z, std::move(table.data));
+}
+
+}  // namespace redplan::cp
