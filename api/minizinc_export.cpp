@@ -60,12 +60,6 @@ std::string exportMiniZinc(const MiniZincExport& model, Diagnostics& diags) {
     diags.error(where, "export-mzn does not cover allow-partial (every requirement is satisfied in the export)");
     return {};
   }
-  if (std::any_of(in.agents.begin(), in.agents.end(), [](const cp::ModelAgent& a) { return a.startGroup >= 0; })) {
-    // redplan_leg_timing has no argument for agents that start docked (one coalition until they move).
-    diags.error(where, "export-mzn does not cover <start-coalition/> (agents that start docked): the leg timing "
-                       "global charges every start stay as a coalition of its own");
-    return {};
-  }
   if (in.layerOrder.empty() || in.requirements.empty()) {
     diags.error(where, "export-mzn: the mission has no requirements: there is nothing to plan");
     return {};
@@ -254,6 +248,13 @@ std::string exportMiniZinc(const MiniZincExport& model, Diagnostics& diags) {
       const auto& ty = in.types[static_cast<std::size_t>(agentType[static_cast<std::size_t>(a)])];
       capacity.push_back(ty.mobile && d < ty.limitCapacity.size() ? ty.limitCapacity[d] : 0);
     }
+  // Agents that start docked (<start-coalition/>): one coalition while none of them has moved.
+  std::string startGroups;
+  if (std::any_of(in.agents.begin(), in.agents.end(), [](const cp::ModelAgent& a) { return a.startGroup >= 0; })) {
+    std::vector<int> groups;
+    for (const auto& a : in.agents) groups.push_back(a.startGroup);
+    startGroups = ", " + list(groups);
+  }
   std::vector<int> travel;
   for (int t = 0; t < T; ++t)
     for (int a = 0; a < L; ++a)
@@ -266,7 +267,7 @@ std::string exportMiniZinc(const MiniZincExport& model, Diagnostics& diags) {
     << ", demand, capacity) /\\\n"
     << "  redplan_leg_timing([pos[a, j] | a in 1.." << A << ", j in 0..k + 1], gap[k], [lt[j] | j in 0..k + 1], k, " << L
     << ", agent_type, agent_mobile, travel, " << real(sem.rhoCoalitionSeconds()) << ", " << real(sem.rhoAgentSeconds()) << ", "
-    << (sem.rho == cp::RhoVariant::Upstream ? 1 : 0) << "));\n";
+    << (sem.rho == cp::RhoVariant::Upstream ? 1 : 0) << startGroups << "));\n";
   o << "% occupancy: requirements active at one layer at different locations share the pool\n";
   for (int ord = 0; ord < NO; ++ord)
   for (int k = 0; k < K; ++k)

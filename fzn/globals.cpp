@@ -212,11 +212,12 @@ void postRoutePresence(FlatZincSpace& s, const ConExpr& ce) {
 // redplan_leg_timing(array[int] of var int: pos, var int: gap, array[int] of var int: tau,
 //                    int: layer, int: locations,
 //                    array[int] of int: type, array[int] of int: mobile, array[int] of int: travel,
-//                    float: coalition_seconds, float: agent_seconds, int: upstream)
+//                    float: coalition_seconds, float: agent_seconds, int: upstream
+//                    [, array[int] of int: start_group])
 // pos: agents x (layer + 2), agent-major; tau: layer times 0..layer+1; travel: types x locations x
-// locations [s].
+// locations [s]; start_group: per agent, >= 0 for agents that start docked together, else -1.
 void postLegTiming(FlatZincSpace& s, const ConExpr& ce) {
-  checkExactly(ce, 11);
+  if (ce.size() != 12) checkExactly(ce, 11);
   const auto pos = varInts(s, ce, 0, "pos");
   Gecode::IntVar gap = s.arg2IntVar(arg(ce, 1));
   const auto tau = varInts(s, ce, 2, "tau");
@@ -242,6 +243,10 @@ void postLegTiming(FlatZincSpace& s, const ConExpr& ce) {
     if (data.type[a] < 0 || static_cast<std::size_t>(data.type[a]) >= data.travel.size())
       fail(ce, "argument type: agent " + std::to_string(a + 1) + " has no travel table");
     data.mobile.push_back(mobile[a] != 0);
+  }
+  if (ce.size() == 12) {
+    data.startGroup = parInts(ce, 11, "start_group");
+    checkSize(ce, "start_group", data.startGroup.size(), agents);
   }
   propagators::legTiming(s, pos, gap, tau, std::move(data));
 }

@@ -81,6 +81,35 @@ for mission in "$src"/missions/tiny/*.xml; do
   agree "$name" "minizinc --solver gecode, decompositions" "$st" "$cost" "$tmp/$name.gecode.out"
 done
 
+# A restricted export names its restriction and keeps solve's answer under it: one timepoint
+# order (--max-orders 0, solve's model.max-orders = 0), and a fixed waypoint count below what the
+# lone-carrier lemma asks for.
+po=$src/missions/tiny/partial-order-visits-a.xml
+"$build/redplan" solve "$po" --strategy bab --model.max-orders 0 --json >"$tmp/po0.json" 2>/dev/null
+cost=$(sed -n 's/^ *"cost": \(-\{0,1\}[0-9][0-9.e+-]*\),\{0,1\}$/\1/p' "$tmp/po0.json" | head -1)
+"$build/redplan" export-mzn "$po" --max-orders 0 -o "$tmp/po0.mzn" 2>/dev/null
+grep -q '^%   timepoint-order: ' "$tmp/po0.mzn" || { echo "FAIL --max-orders 0: the header does not name timepoint-order"; status=1; }
+timeout 300 minizinc --solver redplan "$tmp/po0.mzn" >"$tmp/po0.out" 2>&1
+agree "partial-order-visits-a --max-orders 0" "minizinc --solver redplan" optimal-under-restriction "$cost" "$tmp/po0.out"
+"$build/redplan" export-mzn "$src/missions/tiny/ferry-three-basecamps.xml" --waypoints 1 -o "$tmp/f1.mzn" 2>/dev/null
+grep -q '^%   legs-per-gap: at most 2 legs' "$tmp/f1.mzn" || { echo "FAIL --waypoints 1: the header does not name legs-per-gap"; status=1; }
+
+# Agents that start docked (<start-coalition/> on the start requirement of relay-three-sites): the
+# export passes the start groups to redplan_leg_timing, and the optimum moves with solve's.
+docked=$tmp/relay-docked.xml
+awk '/<\/resource-requirement>/ && !done { print; print "      <start-coalition/>"; done = 1; next } { print }' \
+  "$src/missions/tiny/relay-three-sites.xml" >"$docked"
+"$build/redplan" solve "$docked" --strategy bab --time-limit 60 --json >"$tmp/docked.json" 2>/dev/null
+st=$(sed -n 's/^  "status": "\([a-z-]*\)",\{0,1\}$/\1/p' "$tmp/docked.json" | head -1)
+cost=$(sed -n 's/^ *"cost": \(-\{0,1\}[0-9][0-9.e+-]*\),\{0,1\}$/\1/p' "$tmp/docked.json" | head -1)
+"$build/redplan" export-mzn "$docked" -o "$tmp/docked.mzn" 2>/dev/null
+grep -q 'redplan_leg_timing(.*, \[0, 0, 0, 0, 0\]));' "$tmp/docked.mzn" \
+  || { echo "FAIL relay-docked: the export does not pass the start groups"; status=1; }
+timeout 300 minizinc --solver redplan "$tmp/docked.mzn" >"$tmp/docked.redplan.out" 2>&1
+agree relay-docked "minizinc --solver redplan" "$st" "$cost" "$tmp/docked.redplan.out"
+timeout 300 minizinc --solver gecode -I "$src/share/minizinc/redplan/decomposition" "$tmp/docked.mzn" >"$tmp/docked.gecode.out" 2>&1
+agree relay-docked "minizinc --solver gecode, decompositions" "$st" "$cost" "$tmp/docked.gecode.out"
+
 # A missing output directory: exit 2 at once, no file.
 "$build/redplan" export-mzn "$src/missions/tiny/two-rovers-image.xml" -o "$tmp/no/such/dir/x.mzn" 2>"$tmp/bad.err"
 rc=$?

@@ -19,7 +19,7 @@ if [ "$mode" = globals ]; then
   command -v minizinc >/dev/null || { echo "minizinc not installed (scripts/install-deps.sh)"; exit 1; }
   for model in "$here"/models/*.mzn; do
     name=$(basename "$model" .mzn)
-    global=redplan_$name
+    global=redplan_${name%%.*}   # models/GLOBAL.VARIANT.mzn test another form of GLOBAL
     minizinc --solver redplan -c "$model" --fzn "$tmp/$name.fzn" --ozn "$tmp/$name.ozn" 2>"$tmp/$name.err" \
       || { echo "FAIL $name: does not compile for redplan"; cat "$tmp/$name.err"; status=1; continue; }
     grep -q "constraint $global(" "$tmp/$name.fzn" \

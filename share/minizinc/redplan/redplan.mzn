@@ -64,3 +64,10 @@ predicate redplan_leg_timing(array[int] of var int: pos, var int: gap, array[int
                              array[int] of int: agent_type, array[int] of int: mobile,
                              array[int] of int: travel, float: coalition_seconds,
                              float: agent_seconds, int: upstream);
+% The same with start groups: agents with the same start_group[a] >= 0 start docked (one
+% coalition while none of them has moved); -1: a start stay is a coalition of its own.
+predicate redplan_leg_timing(array[int] of var int: pos, var int: gap, array[int] of var int: tau,
+                             int: layer, int: locations,
+                             array[int] of int: agent_type, array[int] of int: mobile,
+                             array[int] of int: travel, float: coalition_seconds,
+                             float: agent_seconds, int: upstream, array[int] of int: start_group);

@@ -151,7 +151,17 @@ predicate redplan_leg_timing(array[int] of var int: pos, var int: gap, array[int
                              array[int] of int: agent_type, array[int] of int: mobile,
                              array[int] of int: travel, float: coalition_seconds,
                              float: agent_seconds, int: upstream) =
+  redplan_leg_timing(pos, gap, tau, layer, locations, agent_type, mobile, travel, coalition_seconds,
+                     agent_seconds, upstream, [-1 | a in index_set(agent_type)]);
+
+predicate redplan_leg_timing(array[int] of var int: pos, var int: gap, array[int] of var int: tau,
+                             int: layer, int: locations,
+                             array[int] of int: agent_type, array[int] of int: mobile,
+                             array[int] of int: travel, float: coalition_seconds,
+                             float: agent_seconds, int: upstream, array[int] of int: start_group) =
   let { int: A = length(agent_type);
+        array[int] of int: sg = array1d(start_group);
+        constraint assert(length(sg) = A, "redplan_leg_timing: start_group must have one entry per agent");
         array[int] of var int: t = array1d(tau);   % layer times 0..layer+1 at t[1..layer+2]
         constraint assert(length(t) = layer + 2, "redplan_leg_timing: tau must hold the layer times 0..layer+1");
         int: W = layer + 2;   % positions per agent
@@ -161,10 +171,11 @@ predicate redplan_leg_timing(array[int] of var int: pos, var int: gap, array[int
         array[int] of int: mob = array1d(mobile);
         array[int] of int: tt = array1d(travel);
         constraint assert(length(p) = A * W, "redplan_leg_timing: pos must be agents x (layer + 2)");
-        % Coalition key of agent a at the layer: the code of its last move before it, or -a.
+        % Coalition key of agent a at the layer: the code of its last move before it, or its start
+        % key: -a, or -A - 1 - g for the agents of start group g (below every agent's own key).
         array[1..A] of var int: key = [
           let { array[int] of var int: q = [p[(a - 1) * W + j + 1] | j in 0..layer]; }
-          in redplan_last_move_key(q, layer, L, -a)
+          in redplan_last_move_key(q, layer, L, if sg[a] >= 0 then -A - 1 - sg[a] else -a endif)
         | a in 1..A];
         % When agent a last arrived: the time of the layer its last move ended at (layer 0 if none).
         array[1..A] of var int: arrived = [
