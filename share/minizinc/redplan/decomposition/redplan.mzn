@@ -34,6 +34,15 @@ predicate redplan_transport_capacity(array[int] of var int: from, array[int] of 
        sum (a in 1..A where dm[(d - 1) * A + a] != 0) (dm[(d - 1) * A + a] * bool2int(f[a] = l /\ t[a] = l2))
        <= sum (a in 1..A where cp[(d - 1) * A + a] != 0) (cp[(d - 1) * A + a] * bool2int(f[a] = l /\ t[a] = l2)));
 
+% ln(x) as a variable declared in [lo, hi] (lo, hi a little wider than the exact range, so that
+% outward rounding cannot empty it). MiniZinc 2.6 declares the result of float_ln without bounds
+% (they become float_le constraints), so a linear term over it would be unbounded in the
+% FlatZinc, and Gecode's float linear refuses it ("Float::linear: Number out of limits"). Two
+% inequalities define nothing, so this variable keeps its domain and every term over it is
+% bounded. (Only here: a variable that defines nothing is one more for the solver to branch on.)
+function var float: redplan_ln_within(var float: x, float: lo, float: hi) =
+  let { var lo..hi: y; constraint ln(x) <= y /\ ln(x) >= y; } in y;
+
 % A float in [0, 1] (probabilities): bounding every intermediate keeps float solvers finite.
 function var 0.0..1.0: redplan_unit(var float: x) = let { var 0.0..1.0: y; constraint y = x; } in y;
 
@@ -61,7 +70,7 @@ function var float: redplan_weibull_hazard(var int: t, float: eta, float: beta) 
   let { int: lo = max(1, lb(t)); int: hi = max(1, ub(t));
         var lo..hi: tp = max(t, 1);
         % domains widened by a little so that rounding of ln/exp never makes them inconsistent
-        var (ln(int2float(lo) / eta) - 1e-9)..(ln(int2float(hi) / eta) + 1e-9): lt = ln(int2float(tp) / eta);
+        var float: lt = redplan_ln_within(int2float(tp) / eta, ln(int2float(lo) / eta) - 1e-9, ln(int2float(hi) / eta) + 1e-9);
         float: hmax = pow(int2float(hi) / eta, beta) * (1.0 + 1e-9) + 1e-9;
         var 0.0..hmax: hz = exp(beta * lt);
         var 0.0..hmax: h;
@@ -77,7 +86,7 @@ function var 0.0..1.0: redplan_ipow(var 0.0..1.0: x, int: k) =
 % finite (the error is below 1e-12^e).
 function var 0.0..1.0: redplan_fpow(var 0.0..1.0: x, float: e) =
   let { var 1e-12..1.0: xp = max(x, 1e-12);
-        var ln(1e-12)..0.0: lx = ln(xp); }
+        var float: lx = redplan_ln_within(xp, ln(1e-12) * (1.0 + 1e-9), 1e-9); }
   in redplan_unit(exp(e * lx));
 
 % Product of probabilities, each partial product bounded to [0, 1].
@@ -142,7 +151,17 @@ predicate redplan_leg_timing(array[int] of var int: pos, var int: gap, array[int
                              array[int] of int: agent_type, array[int] of int: mobile,
                              array[int] of int: travel, float: coalition_seconds,
                              float: agent_seconds, int: upstream) =
+  redplan_leg_timing(pos, gap, tau, layer, locations, agent_type, mobile, travel, coalition_seconds,
+                     agent_seconds, upstream, [-1 | a in index_set(agent_type)]);
+
+predicate redplan_leg_timing(array[int] of var int: pos, var int: gap, array[int] of var int: tau,
+                             int: layer, int: locations,
+                             array[int] of int: agent_type, array[int] of int: mobile,
+                             array[int] of int: travel, float: coalition_seconds,
+                             float: agent_seconds, int: upstream, array[int] of int: start_group) =
   let { int: A = length(agent_type);
+        array[int] of int: sg = array1d(start_group);
+        constraint assert(length(sg) = A, "redplan_leg_timing: start_group must have one entry per agent");
         array[int] of var int: t = array1d(tau);   % layer times 0..layer+1 at t[1..layer+2]
         constraint assert(length(t) = layer + 2, "redplan_leg_timing: tau must hold the layer times 0..layer+1");
         int: W = layer + 2;   % positions per agent
@@ -152,10 +171,11 @@ predicate redplan_leg_timing(array[int] of var int: pos, var int: gap, array[int
         array[int] of int: mob = array1d(mobile);
         array[int] of int: tt = array1d(travel);
         constraint assert(length(p) = A * W, "redplan_leg_timing: pos must be agents x (layer + 2)");
-        % Coalition key of agent a at the layer: the code of its last move before it, or -a.
+        % Coalition key of agent a at the layer: the code of its last move before it, or its start
+        % key: -a, or -A - 1 - g for the agents of start group g (below every agent's own key).
         array[1..A] of var int: key = [
           let { array[int] of var int: q = [p[(a - 1) * W + j + 1] | j in 0..layer]; }
-          in redplan_last_move_key(q, layer, L, -a)
+          in redplan_last_move_key(q, layer, L, if sg[a] >= 0 then -A - 1 - sg[a] else -a endif)
         | a in 1..A];
         % When agent a last arrived: the time of the layer its last move ended at (layer 0 if none).
         array[1..A] of var int: arrived = [
