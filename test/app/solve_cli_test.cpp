@@ -214,7 +214,7 @@ TEST_CASE("solve cli: an upstream TemPl configuration sets psi and threads") {
 }
 
 TEST_SUITE("app") {
-TEST_CASE("solve cli: --warm-start seeds the search from a plan file; a bad one is one error, exit 2, no plan") {
+TEST_CASE("solve cli: --warm-start seeds the search from a plan file, and a bad one is one error (exit 2, no plan)") {
   const fs::path plan = tempFile("warm.json");
   Run r = runRedplan("solve " + tiny("one-rover-one-payload.xml") + " --strategy bab --time-limit 30 --warm-start " +
                      tiny("one-rover-one-payload.plan.json") + " --out " + plan.string());
