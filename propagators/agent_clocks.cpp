@@ -28,6 +28,10 @@ std::map<int, std::vector<int>> movesOf(const AgentClocksData& d, const std::vec
   return out;
 }
 
+/// Coalition key of agent a after its own leg in gap k (a mobile agent travelling alone): apart
+/// from every shared leg key (>= 0) and every start key (> -2^40).
+long long ownLegKey(int a, int k, int K) { return -(1LL << 40) - static_cast<long long>(a) * K - k; }
+
 bool allMobile(const AgentClocksData& d, const std::vector<int>& members) {
   return std::all_of(members.begin(), members.end(), [&](int a) { return d.timing.mobile[static_cast<std::size_t>(a)]; });
 }
@@ -57,7 +61,7 @@ std::vector<std::vector<typename Ops::Value>> forward(const AgentClocksData& d, 
   // Coalition key of each agent: the leg it last arrived on (a leg of a mobile-only group is the
   // agent's own), a key of its own before its first move.
   std::vector<long long> key(static_cast<std::size_t>(A));
-  for (int a = 0; a < A; ++a) key[static_cast<std::size_t>(a)] = -1 - a;
+  for (int a = 0; a < A; ++a) key[static_cast<std::size_t>(a)] = startCoalitionKey(a, d.timing);
   for (int k = 0; k + 1 < K; ++k) {
     for (int a = 0; a < A; ++a) ready[static_cast<std::size_t>(a)][static_cast<std::size_t>(k + 1)] = ready[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)];
     std::vector<std::pair<int, long long>> newKeys;
@@ -66,7 +70,7 @@ std::vector<std::vector<typename Ops::Value>> forward(const AgentClocksData& d, 
         for (int a : members) {
           const auto ai = static_cast<std::size_t>(a);
           ready[ai][static_cast<std::size_t>(k + 1)] = ops.plus(ops.later(ops.layer(k), ready[ai][static_cast<std::size_t>(k)]), travelOf(d, a, move));
-          newKeys.push_back({a, -1 - a - static_cast<long long>(A) * (k + 1)});
+          newKeys.push_back({a, ownLegKey(a, k, K)});
         }
         continue;
       }
@@ -177,7 +181,7 @@ ExecStatus AgentClocks::propagate(Space& home, const ModEventDelta&) {
   std::vector<long long> lb(static_cast<std::size_t>(A), 0);
   std::vector<long long> key(static_cast<std::size_t>(A));
   std::vector<bool> historyFixed(static_cast<std::size_t>(A), true);
-  for (int a = 0; a < A; ++a) key[static_cast<std::size_t>(a)] = -1 - a;
+  for (int a = 0; a < A; ++a) key[static_cast<std::size_t>(a)] = startCoalitionKey(a, d.timing);
   std::vector<std::vector<long long>> lbAt(static_cast<std::size_t>(A), std::vector<long long>(static_cast<std::size_t>(K), 0));
   for (int k = 0; k + 1 < K; ++k) {
     std::map<int, std::vector<int>> moves;

@@ -218,6 +218,10 @@ std::vector<OptionSpec> buildTable() {
                          "branchers: staged (compositions, agents, routes layer by layer), model-default, or "
                          "staged-agent-routes (routes agent by agent, immobile ones from the transport flow)", ""},
                         REDPLAN_REF(search.branching), kBranchingNames));
+  t.push_back(textOpt({"search.warm-start", "warm-start",
+                       "plan JSON (an earlier --out, or a plan of an earlier version of the mission) whose assignments "
+                       "and routes seed the search; the result is never worse than a valid one (empty: none)", ""},
+                      REDPLAN_REF(search.warmStartFile)));
   // flow: how the model solves the transport flow (ModelOptions::flow).
   t.push_back(boolOpt({"flow.integral", "", "integral flows (false: LP relaxation only, a bound)", ""},
                       REDPLAN_REF(model.flow.integral)));
@@ -266,6 +270,9 @@ std::vector<OptionSpec> buildTable() {
   t.push_back(boolOpt({"model.agent-sequencing", "",
                        "an agent serving two requirements needs its travel time between them (bound)", ""},
                       REDPLAN_REF(model.agentSequencing)));
+  t.push_back(boolOpt({"model.fleet-bound", "",
+                       "bounds from the fleet's size: agents two requirements must share travel between them; energy and SAF bounded per number of used agents", ""},
+                      REDPLAN_REF(model.fleetBound)));
   t.push_back(intOpt({"model.horizon-max", "", "upper bound of every timepoint in seconds (0 = derived)", ""},
                      REDPLAN_REF(model.horizonMaxSeconds), 0, 2e9));
   t.push_back(intOpt({"model.safety-resolution", "", "SAF is an integer in [0, this]", ""},

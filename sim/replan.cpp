@@ -3,6 +3,7 @@
 #include "sim/replan.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <map>
 
 #include "cp/plan/plan_index.hpp"
@@ -73,7 +74,11 @@ ReplannedRun replanRun(const std::shared_ptr<const cp::Mission>& original, const
       for (std::size_t i = 0; i < active.requirements.size(); ++i) decide(i, holds(active.requirements[i], br[i]));
       break;
     }
-    const double tb = std::max(origin, br[first].time);
+    // The team re-plans at the first whole second after the break: the solver's times are whole
+    // seconds (docs/design/model.md "Resolution"), and a remainder whose clock started at a
+    // fractional moment would turn the plan's whole-second durations (an exact duration in
+    // particular) into fractional ones no integer time meets.
+    const double tb = std::ceil(std::max(origin, br[first].time));
     ExecutionState state;
     state.time = tb - origin;
     for (std::size_t i = 0; i < active.requirements.size(); ++i) {
@@ -98,12 +103,19 @@ ReplannedRun replanRun(const std::shared_ptr<const cp::Mission>& original, const
     ev.remainderValid = rem.mission != nullptr;
     std::optional<cp::Plan> next;
     if (rem.mission) {
-      auto result = search::solve(rem.mission, options.planner);
+      // The rest of the plan in force names withdrawn agents and no longer verifies, but the
+      // assignments and routes of everyone else are a good first descent (warm_start.hpp).
+      auto result = search::solve(rem.mission, options.planner, nullptr, options.warmStart ? &rem.rest : nullptr);
       ev.status = result.status;
+      ev.warmStartLevel = result.stats.warmStartLevel;
+      if (result.stats.engine.timeToFirstSeconds >= 0)
+        ev.firstPlanSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() -
+                              (result.stats.engine.elapsedSeconds - result.stats.engine.timeToFirstSeconds);
       if (result.best) {
         const auto report = cp::verifyPlan(*rem.mission, *result.best, result.best->options);
         ev.violations = report.violations.size();
         ev.planVerified = report.valid();
+        ev.cost = result.best->cost.cost;
         next = std::move(result.best);
       }
     }

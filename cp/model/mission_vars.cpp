@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "cp/model/cost_bounds.hpp"
+#include "cp/model/fleet_bounds.hpp"
 #include "cp/model/position_value.hpp"
 #include "propagators/agent_clocks.hpp"
 #include "propagators/composition_support.hpp"
@@ -61,7 +62,7 @@ MissionVars MissionVars::post(Home home, std::shared_ptr<const ModelInstance> in
   if (in.options.symmetryBreaking) v.postSymmetryBreaking(home);
   const IntVarArgs durations = v.postReliabilityAndSafety(home);
   postArrivalBounds(home, v);
-  if (in.options.agentSequencing) v.postAgentSequencing(home, durations);
+  if (in.options.agentSequencing || in.options.fleetBound) v.postAgentSequencing(home, durations);
   v.postEnergy(home, postPowerFloor(home, v));
   v.postCost(home);
   return v;
@@ -229,6 +230,7 @@ void MissionVars::postLegTiming(Home home) {
   for (int a = 0; a < in.agentCount(); ++a) {
     timing.type.push_back(in.agent(a).type);
     timing.mobile.push_back(in.isMobile(a));
+    timing.startGroup.push_back(in.agent(a).startGroup);
   }
   for (int t = 0; t < in.typeCount(); ++t) {
     std::vector<int> tt(static_cast<std::size_t>(L * L));
@@ -383,7 +385,7 @@ void MissionVars::postModelConstraints(Home home) {
   }
 }
 
-// Symmetry: agents of one type with one start are interchangeable; keep the lexicographically
+// Symmetry: agents of one type with one start (and start group) are interchangeable; keep the lexicographically
 // largest (assignment column, then route) first. Valid because no constraint names an agent.
 void MissionVars::postSymmetryBreaking(Home home) {
   const auto& in = *instance_;
@@ -397,7 +399,7 @@ void MissionVars::postSymmetryBreaking(Home home) {
     for (int b = a + 1; b < in.agentCount(); ++b) {
       const auto& x = in.agent(a);
       const auto& y = in.agent(b);
-      if (x.type != y.type || x.start != y.start) continue;
+      if (x.type != y.type || x.start != y.start || x.startGroup != y.startGroup) continue;  // docked ones differ
       rel(home, signature(a), IRT_GQ, signature(b));
       break;  // chain to the next interchangeable agent only
     }
@@ -451,10 +453,9 @@ IntVarArgs MissionVars::postReliabilityAndSafety(Home home) {
 // the power of the used agents from below before they are committed.
 void MissionVars::postEnergy(Home home, IntVar powerFloor) {
   const auto& in = *instance_;
-  const auto& sem = in.options.semantics;
   std::vector<double> watts;
   for (int a = 0; a < in.agentCount(); ++a) watts.push_back(std::max(0.0, in.typeOf(a).powerWatts));
-  const double scale = std::abs(sem.alpha) * in.options.costResolution / (3.6e6 * std::max(1e-12, in.eMaxKwh));
+  const double scale = energyScale(in);
   energyTerm_ = IntVar(home, 0, Int::Limits::max);
   propagators::energyBound(home, used_, horizon_, energyTerm_, watts, scale, powerFloor);
 }
@@ -466,19 +467,19 @@ void MissionVars::postCost(Home home) {
   const int R = in.requirementCount();
   const double res = in.options.costResolution;
   const int bcoef = R > 0 ? static_cast<int>(std::lround(sem.beta * res / R)) : 0;
-  const int ecoef = static_cast<int>(std::lround(sem.epsilon * res / in.options.safetyResolution));
-  IntArgs coef;
-  IntVarArgs vars;
-  coef << (sem.alpha >= 0 ? 1 : -1);
-  vars << energyTerm_;
+  const int ecoef = safetyCostCoefficient(in);
+  IntArgs satCoef;
+  IntVarArgs sats;
   for (int r = 0; r < R; ++r) {
-    coef << bcoef;
-    vars << channel(home, satisfied_[r]);
+    satCoef << bcoef;
+    sats << channel(home, satisfied_[r]);
   }
-  coef << ecoef;
-  vars << safety_;
+  IntVar satTerm(home, Int::Limits::min, Int::Limits::max);
+  linear(home, satCoef, sats, IRT_EQ, satTerm);
   cost_ = IntVar(home, Int::Limits::min, Int::Limits::max);
-  linear(home, coef, vars, IRT_EQ, cost_);
+  linear(home, IntArgs({sem.alpha >= 0 ? 1 : -1, 1, ecoef}), IntVarArgs({energyTerm_, satTerm, safety_}), IRT_EQ, cost_);
+  // Energy and SAF bounded together per number of used agents (cp/model/fleet_bounds.hpp).
+  postFleetProfile(home, *this, satTerm);
 }
 
 double MissionVars::realCost() const {

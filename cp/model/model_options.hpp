@@ -20,8 +20,10 @@ struct ModelOptions {
   SemanticOptions semantics;     ///< validity and scoring (weights, allow-partial, templ-compat, E_max, ...)
   int psiMobile = 0;             ///< ψ_m: per requirement, at most this many mobile agents beyond the chosen minimal composition
   int psiImmobile = 0;           ///< ψ_¬m: same for immobile agents
-  bool symmetryBreaking = true;  ///< lex-order interchangeable agents (same type, same start)
+  bool symmetryBreaking = true;  ///< lex-order interchangeable agents (same type, start and start group)
   bool agentSequencing = true;   ///< travel between two requirements one agent serves bounds their times
+  /// Shared-travel facts and the fleet profile (cp/model/fleet_bounds.hpp): bounds from the fleet's size.
+  bool fleetBound = true;
   int horizonMaxSeconds = 0;     ///< upper bound on every timepoint [s]; 0: derived (docs/design/model.md)
   int safetyResolution = 100000; ///< SAF is an integer in [0, safetyResolution]
   /// Restriction SAF >= this (0 = none); `redplan pareto` tightens it point by point, so
