@@ -202,9 +202,12 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
   bool loneCarrier = std::any_of(result.restrictions.begin(), result.restrictions.end(),
                                                   [](const cp::SearchRestriction& r) { return r.id == "one-leg-per-gap"; });
   for (const auto& inst : instances) loneCarrier = loneCarrier && cp::loneCarrierWaypoints(*inst, 0.0) >= 0;
-  int waypoints = autoWaypoints ? (loneCarrier ? 1 : 0) : options.model.waypoints;
+  // Deepening starts with no waypoint layer: that round is quick, and if a deeper one is stopped by
+  // a limit, the exhausted shallower round still proves its restricted answer (below).
+  int waypoints = autoWaypoints ? 0 : options.model.waypoints;
   const int maxWaypoints = std::max(0, options.model.maxWaypoints);
   bool legsExact = false;  // the lone-carrier bound was met: no leg restriction remains
+  int completeWaypoints = -1;  // waypoints of the last round whose search was exhausted
 
   struct OrderRun {
     std::unique_ptr<cp::MissionModel> root;
@@ -340,6 +343,7 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
   };
   for (;;) {
     round(waypoints);
+    if (complete) completeWaypoints = waypoints;
     if (!loneCarrier || !complete) break;
     // A fixed model.waypoints is searched once; it is exact if it already meets the bound.
     // Deepen: the incumbent bounds every better plan's legs per gap (lemma "lone carrier").
@@ -358,7 +362,16 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
     if (!autoWaypoints || waypoints >= maxWaypoints) break;
     waypoints = best ? std::min(need, maxWaypoints) : std::min(maxWaypoints, 2 * waypoints + 1);
   }
+  if (!complete && completeWaypoints >= 0 && completeWaypoints < waypoints) {
+    // A deeper round was stopped by a limit, a shallower one was exhausted: no plan with at most
+    // completeWaypoints + 1 legs per gap beats the incumbent (which may itself use more), so the
+    // answer is exact under that restriction.
+    waypoints = completeWaypoints;
+    complete = true;
+    openBound.reset();
+  }
   result.stats.waypoints = waypoints;
+  result.stats.transitLegs = instance.transitLegs;
   // The leg restriction as it stands after the rounds; the horizon bound of the model searched.
   {
     auto& rs = result.restrictions;

@@ -62,6 +62,7 @@ struct Stats {
   double eMaxKwh = 0;               ///< the E_max used
   FlowStats flow;                   ///< the transport-flow check (zero when it is off)
   int waypoints = 0;                ///< waypoint layers per gap of the last model searched
+  bool transitLegs = false;         ///< legs could span layers (model.transit-legs, cp::ModelInstance::transitLegs)
   /// Warm start (search/warm_start.hpp): -1 no hint; 0 the hint's neighbourhood gave no plan;
   /// 1 or 2 the level whose plan became the first incumbent.
   int warmStartLevel = -1;

@@ -105,9 +105,10 @@ TEST_CASE("enumeration: the proved optimum equals the exhaustive optimum on gene
     CHECK(cp::verifyPlan(mission, *reference.best, reference.best->options).valid());
     REQUIRE((solved.status == search::exhaustedStatus(true, solved.restrictions)));
     REQUIRE(solved.best);
-    // One leg per timepoint slot unless waypoint layers were searched (lone carrier).
-    CHECK((solved.best->options.legPolicy ==
-           (solved.stats.waypoints > 0 ? cp::LegPolicy::Free : cp::LegPolicy::OnePerTimepointSlot)));
+    // One leg per timepoint slot unless waypoint layers were searched or legs may span layers.
+    CHECK((solved.best->options.legPolicy == (solved.stats.waypoints > 0 || solved.stats.transitLegs
+                                                   ? cp::LegPolicy::Free
+                                                   : cp::LegPolicy::OnePerTimepointSlot)));
     const auto report = cp::verifyPlan(mission, *solved.best, solved.best->options);
     INFO(test::violationText(report));
     CHECK(report.valid());

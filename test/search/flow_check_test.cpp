@@ -101,6 +101,7 @@ TEST_CASE("flow check: where the check prunes, every mode and nogoods on or off 
       o.search.timeLimitSeconds = 30;
       o.model.flowCheck = mode;
       o.model.flowNogoods = nogoods;
+      o.model.transitLegs = 0;  // the layered model, whose search the flow check prunes (no deepening)
       const auto r = search::solve(mission, o);
       REQUIRE((r.status == search::exhaustedStatus(true, r.restrictions)));
       REQUIRE(r.best);

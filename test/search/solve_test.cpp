@@ -86,9 +86,14 @@ bool names(const SolveResult& r, const std::string& id) {
   return false;
 }
 
-TEST_CASE("solve: solvable tiny missions end optimal under the named leg restriction, verified, under every strategy") {
-  // (one-rover-one-payload has a lone carrier and is exact: see the ferry test case.)
-  for (std::string file : {"relay-three-sites.xml", "two-sites-two-payloads.xml", "two-rovers-image.xml"}) {
+TEST_CASE("solve: solvable tiny missions end optimal, exact or under the named leg restriction, verified, under every strategy") {
+  // (one-rover-one-payload has a lone carrier and is exact: see the ferry test case.) Exact:
+  // two-rovers-image (two rovers, nothing to carry: lemma "no cargo", legs across layers) and
+  // two-sites-two-payloads (one carrier: lemma "lone carrier" without pinning). relay-three-sites
+  // has two carriers and payloads: one leg per gap stays a named restriction.
+  for (auto [file, exact] : {std::pair{std::string("relay-three-sites.xml"), false},
+                             std::pair{std::string("two-sites-two-payloads.xml"), true},
+                             std::pair{std::string("two-rovers-image.xml"), true}}) {
     auto mission = loadTiny(file);
     std::optional<double> optimum;
     for (Strategy st : kStrategies) {
@@ -98,10 +103,17 @@ TEST_CASE("solve: solvable tiny missions end optimal under the named leg restric
       auto r = solve(mission, optionsFor(st), &obs);
       INFO(r.diagnostics.format());
       REQUIRE(r.best);
-      // Agents move in these missions: one leg per gap is not proved w.l.o.g., so no `optimal`.
-      CHECK(names(r, "one-leg-per-gap"));
-      CHECK((r.status == SolveStatus::OptimalUnderRestriction));
-      CHECK((r.best->status == cp::PlanStatus::OptimalUnderRestriction));
+      // Where no lemma proves one leg per gap w.l.o.g. it is named, and there is no `optimal`.
+      CHECK(names(r, "one-leg-per-gap") == !exact);
+      CHECK((r.status == (exact ? SolveStatus::Optimal : SolveStatus::OptimalUnderRestriction)));
+      CHECK((r.best->status == (exact ? cp::PlanStatus::Optimal : cp::PlanStatus::OptimalUnderRestriction)));
+      if (exact) {
+        // The layered model without legs across layers searches a subset: never better.
+        PlannerOptions layered = optionsFor(st);
+        layered.model.transitLegs = 0;
+        const auto l = solve(mission, layered);
+        if (l.best) CHECK(l.best->cost.cost >= r.best->cost.cost - 1e-6);
+      }
       CHECK(r.best->restrictions.size() == r.restrictions.size());
       REQUIRE(r.best->caps);
       CHECK(r.best->caps->psiMobile == 0);

@@ -46,13 +46,29 @@ TEST_CASE("restrictions: none where nothing can move (one location, or nothing m
 }
 
 TEST_CASE("restrictions: one leg per gap is named wherever an agent may move") {
-  for (const char* file : {"one-rover-one-payload.xml", "ferry-three-basecamps.xml", "relay-three-sites.xml",
-                           "two-rovers-image.xml"}) {
+  for (const char* file : {"one-rover-one-payload.xml", "ferry-three-basecamps.xml", "relay-three-sites.xml"}) {
     CAPTURE(file);
     const auto in = instanceOf(file);
     CHECK_FALSE(stationaryLemmaHolds(*in));
+    CHECK_FALSE(noCargoLemmaHolds(*in));
     CHECK(ids(searchRestrictions(*in)) == "one-leg-per-gap");
   }
+}
+
+TEST_CASE("restrictions: several rovers with nothing to carry are exact with legs across layers") {
+  // two-rovers-image: a SherpaTT and a CoyoteIII, no immobile agent (lemma "no cargo").
+  const auto in = instanceOf("two-rovers-image.xml");
+  CHECK(in->transitLegs);  // model.transit-legs = -1 turns it on because the lemma needs it
+  CHECK(noCargoLemmaHolds(*in));
+  CHECK(ids(searchRestrictions(*in)).empty());
+  // Without legs across layers the same mission keeps the restriction.
+  ModelOptions layered;
+  layered.transitLegs = 0;
+  const auto off = instanceOf("two-rovers-image.xml", layered);
+  CHECK_FALSE(off->transitLegs);
+  CHECK(ids(searchRestrictions(*off)) == "one-leg-per-gap");
+  // relay-three-sites has payloads to carry and two carriers: no lemma, no legs across layers.
+  CHECK_FALSE(instanceOf("relay-three-sites.xml")->transitLegs);
 }
 
 TEST_CASE("restrictions: the order of unordered timepoints is named with the number of orders") {
