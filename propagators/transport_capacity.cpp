@@ -62,6 +62,10 @@ std::size_t TransportCapacity::dispose(Space& home) {
 ExecStatus TransportCapacity::propagate(Space& home, const ModEventDelta&) {
   // Per leg and dimension, with net_a = demand - capacity: sum over agents on the leg of net_a <= 0.
   // lb = committed positive net (agents fixed on the leg) + every negative net that may still join.
+  // The prunings below leave this leg's lb valid (a removed demand was not counted, a forced
+  // carrier was counted already), so a sweep goes on after a change and sweeps repeat until none:
+  // the same fixpoint as restarting the sweep after each change, which made one propagation
+  // quadratic in the changes (generated (12,128,16,128) LNS neighbourhoods: 9 s in one node).
   const TransportData& data = *data_;
   const int n = from_.size();
   const int nl = data.locations;
@@ -107,13 +111,9 @@ ExecStatus TransportCapacity::propagate(Space& home, const ModEventDelta&) {
               GECODE_ME_CHECK(to_[a].eq(home, l2));
               changed = true;
             }
-            if (changed) break;
           }
-          if (changed) break;
         }
-        if (changed) break;
       }
-      if (changed) break;
     }
   }
   if (from_.assigned() && to_.assigned()) return home.ES_SUBSUMED(*this);

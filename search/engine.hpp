@@ -62,6 +62,12 @@ using SolutionCallback = std::function<void(const S& solution, const EngineStats
 template <class S>
 using DecisionVars = std::function<void(const S& space, Gecode::IntVarArgs& ints, Gecode::BoolVarArgs& bools)>;
 
+/// Where the first descent starts: a clone of the root with a heuristic's decisions posted
+/// (search/constructive.hpp), or null to start from the root. It only adds constraints, so its
+/// solutions are the root's.
+template <class S>
+using FirstPlanStart = std::function<std::unique_ptr<S>(const S& root)>;
+
 template <class S>
 concept MinimizeSpace = std::derived_from<S, Gecode::IntMinimizeSpace>;
 
@@ -118,14 +124,15 @@ bool drain(E& engine, EngineResult<S>& r, LimitStop& stop, const SolutionCallbac
 template <MinimizeSpace S>
 EngineResult<S> runLns(S& root, const SearchOptions& opts, std::uint64_t seed,
                        const SolutionCallback<S>& onSolution, const DecisionVars<S>& decisions,
-                       LimitStop& stop);
+                       LimitStop& stop, const FirstPlanStart<S>& start = {});
 
 /// Run the strategy of `opts` from `root` (branchers posted; root is cloned, not consumed).
-/// `decisions` is needed for LNS only (without it LNS falls back to BAB).
+/// `decisions` is needed for LNS only (without it LNS falls back to BAB); so is `start` (LNS's
+/// first plan is searched from it first, within opts.constructiveFails fails).
 template <MinimizeSpace S>
 EngineResult<S> runEngine(S& root, const SearchOptions& opts, std::uint64_t seed,
                           const SolutionCallback<S>& onSolution,
-                          const DecisionVars<S>& decisions = {}) {
+                          const DecisionVars<S>& decisions = {}, const FirstPlanStart<S>& start = {}) {
   LimitStop stop(Limits::from(opts), Clock::now());
   EngineResult<S> r;
   if (root.status() == Gecode::SS_FAILED) {  // root propagation alone proves infeasibility
@@ -145,7 +152,7 @@ EngineResult<S> runEngine(S& root, const SearchOptions& opts, std::uint64_t seed
     }
     case Strategy::Lns:
       if (decisions) {
-        r = runLns(root, opts, seed, onSolution, decisions, stop);
+        r = runLns(root, opts, seed, onSolution, decisions, stop, start);
         break;
       }
       [[fallthrough]];

@@ -35,7 +35,7 @@ namespace redplan::search {
 template <MinimizeSpace S>
 EngineResult<S> runLns(S& root, const SearchOptions& opts, std::uint64_t seed,
                        const SolutionCallback<S>& onSolution, const DecisionVars<S>& decisions,
-                       LimitStop& stop) {
+                       LimitStop& stop, const FirstPlanStart<S>& start) {
   EngineResult<S> r;
   Gecode::Search::Options o = gecodeOptions(opts, &stop);
   Gecode::Rnd rnd(deriveSeed(seed, 0x4c4e53));  // "LNS"
@@ -70,8 +70,18 @@ EngineResult<S> runLns(S& root, const SearchOptions& opts, std::uint64_t seed,
     return !stopped;
   };
 
+  // First plan from the heuristic's start (search.constructive), within a fail budget of its own:
+  // its solutions are the root's, and the complete runs below still search the whole root.
+  if (start) {
+    if (std::unique_ptr<S> s = start(root); s && s->status() != Gecode::SS_FAILED) {
+      stop.setLocalFailBudget(static_cast<std::uint64_t>(std::max<std::int64_t>(1, opts.constructiveFails)));
+      Gecode::BAB<S> e(s.get(), o);
+      detail::drain(e, r, stop, onSolution, /*firstOnly=*/true);
+      stop.setLocalFailBudget(0);
+    }
+  }
   // First plan: a complete DFS-like run (BAB stopped at its first solution) under the global limits.
-  {
+  if (!r.best) {
     std::unique_ptr<S> s(static_cast<S*>(root.clone()));
     Gecode::BAB<S> e(s.get(), o);
     bool stopped = detail::drain(e, r, stop, onSolution, /*firstOnly=*/true);

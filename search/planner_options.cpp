@@ -214,6 +214,12 @@ std::vector<OptionSpec> buildTable() {
                        "staged branching: a payload is first kept off requirements its carriers do not serve, a carrier "
                        "first goes where a payload fixed to leave its location needs one", ""},
                       REDPLAN_REF(search.payloadAffinity)));
+  t.push_back(boolOpt({"search.constructive", "",
+                       "lns: the first plan is searched first from a greedy plan built requirement by requirement "
+                       "(units of carriers and payloads), then from the root", ""},
+                      REDPLAN_REF(search.constructive)));
+  t.push_back(intOpt({"search.constructive-fails", "", "lns: fail limit of the first descent from the greedy plan", ""},
+                     REDPLAN_REF(search.constructiveFails), 1, 1e9));
   t.push_back(choiceOpt({"search.branching", "branching",
                          "branchers: staged (compositions, agents, routes layer by layer), model-default, or "
                          "staged-agent-routes (routes agent by agent, immobile ones from the transport flow)", ""},
@@ -266,6 +272,9 @@ std::vector<OptionSpec> buildTable() {
   t.push_back(boolOpt({"model.agent-sequencing", "",
                        "an agent serving two requirements needs its travel time between them (bound)", ""},
                       REDPLAN_REF(model.agentSequencing)));
+  t.push_back(intOpt({"model.agent-sequencing-limit", "",
+                      "post agent sequencing only with at most this many (agent, requirement pair) facts (0 = no limit)", ""},
+                     REDPLAN_REF(model.agentSequencingLimit), 0, 1e12));
   t.push_back(intOpt({"model.horizon-max", "", "upper bound of every timepoint in seconds (0 = derived)", ""},
                      REDPLAN_REF(model.horizonMaxSeconds), 0, 2e9));
   t.push_back(intOpt({"model.safety-resolution", "", "SAF is an integer in [0, this]", ""},

@@ -72,6 +72,8 @@ struct SearchOptions {
   std::int64_t lnsMaxGrowth = 128;    ///< LNS: the neighbourhood fail limit grows to at most this multiple
   bool randomTieBreak = false;        ///< break variable-selection ties at random (seeded)
   bool payloadAffinity = true;        ///< staged: payloads stay with their carriers, carriers fetch waiting loads
+  bool constructive = true;           ///< LNS: first plan from the constructive greedy (search/constructive.hpp)
+  std::int64_t constructiveFails = 1000;  ///< fail budget of the first descent from the greedy's plan
   Branching branching = Branching::Staged;  ///< which branching is posted on the root
 };
 

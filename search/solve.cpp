@@ -15,6 +15,7 @@
 #include "cp/model/timepoint_order.hpp"
 #include "cp/model/waypoints.hpp"
 #include "search/branching.hpp"
+#include "search/constructive.hpp"
 
 namespace redplan::search {
 namespace {
@@ -254,7 +255,9 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
         if (run.root->status() == Gecode::SS_FAILED) continue;
       }
       offset = used;
-      auto r = runEngine<cp::MissionModel>(*run.root, so, options.seed, onSolution, decisions);
+      FirstPlanStart<cp::MissionModel> start;  // search.constructive (search/constructive.hpp)
+      if (options.search.constructive && !best) start = [](const cp::MissionModel& root) { return constructiveStart(root); };
+      auto r = runEngine<cp::MissionModel>(*run.root, so, options.seed, onSolution, decisions, start);
       const auto flow = flowStats(*run.root);
       result.stats.flow.checks += flow.checks;
       result.stats.flow.lpChecks += flow.lpChecks;

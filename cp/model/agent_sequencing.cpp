@@ -22,6 +22,18 @@ void MissionVars::postAgentSequencing(Home home, const IntVarArgs& durations) {
   const int R = in.requirementCount(), L = in.locationCount();
   const int cap = std::max(0, in.horizonMax) + 1;  // "unreachable" clipped: times >= cap fails
   const auto closure = travelClosureSeconds(in);
+  // A redundant bound: above model.agent-sequencing-limit facts it costs more (posting, memory,
+  // every clone) than it prunes, so it is left out (model_options.hpp).
+  if (const long long limit = in.options.agentSequencingLimit; limit > 0) {
+    long long n = 0;
+    for (int r1 = 0; r1 < R; ++r1)
+      for (int r2 = 0; r2 < R; ++r2) {
+        const auto& q1 = in.requirement(r1);
+        const auto& q2 = in.requirement(r2);
+        if (r1 != r2 && q1.location != q2.location && in.layerOf(q1.to) <= in.layerOf(q2.from)) n += in.agentCount();
+      }
+    if (n > limit) return;
+  }
   propagators::LayerDistanceData facts;
   BoolVarArgs factBools;
   for (int a = 0; a < in.agentCount(); ++a) {

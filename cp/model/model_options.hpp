@@ -22,6 +22,11 @@ struct ModelOptions {
   int psiImmobile = 0;           ///< ψ_¬m: same for immobile agents
   bool symmetryBreaking = true;  ///< lex-order interchangeable agents (same type, same start)
   bool agentSequencing = true;   ///< travel between two requirements one agent serves bounds their times
+  /// Agent sequencing is posted only while it has at most this many facts (agent x ordered pair of
+  /// requirements at different locations; each is a reified propagator and a Boolean): it is a
+  /// redundant bound, and on generated (8,64,12,64) missions its ~150 000 facts made posting,
+  /// root propagation and every clone cost seconds (docs/design/search.md). 0 = no limit.
+  long long agentSequencingLimit = 50000;
   int horizonMaxSeconds = 0;     ///< upper bound on every timepoint [s]; 0: derived (docs/design/model.md)
   int safetyResolution = 100000; ///< SAF is an integer in [0, safetyResolution]
   /// Restriction SAF >= this (0 = none); `redplan pareto` tightens it point by point, so
