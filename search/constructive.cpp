@@ -250,7 +250,7 @@ class Greedy {
     orderInterchangeable(plan);
   }
 
-  /// MissionVars::postSymmetryBreaking: of two interchangeable agents (same type and start), the
+  /// MissionVars::postSymmetryBreaking: of two interchangeable agents (same type, start and start group), the
   /// lower index has the lexicographically larger (assignment column, route from layer 1). Their
   /// plans are exchanged to meet it; the plan as a whole is the same (they are interchangeable).
   void orderInterchangeable(ConstructivePlan& plan) const {
@@ -259,7 +259,8 @@ class Greedy {
       if (done[static_cast<std::size_t>(a)]) continue;
       std::vector<int> group;
       for (int b = a; b < A_; ++b)
-        if (in_.agent(b).type == in_.agent(a).type && in_.agent(b).start == in_.agent(a).start) {
+        if (in_.agent(b).type == in_.agent(a).type && in_.agent(b).start == in_.agent(a).start &&
+            in_.agent(b).startGroup == in_.agent(a).startGroup) {
           group.push_back(b);
           done[static_cast<std::size_t>(b)] = true;
         }

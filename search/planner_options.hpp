@@ -75,6 +75,7 @@ struct SearchOptions {
   bool constructive = true;           ///< LNS: first plan from the constructive greedy (search/constructive.hpp)
   std::int64_t constructiveFails = 1000;  ///< fail budget of the first descent from the greedy's plan
   Branching branching = Branching::Staged;  ///< which branching is posted on the root
+  std::string warmStartFile;          ///< plan JSON seeding the search (search/warm_start.hpp); empty = none
 };
 
 /// What the outer layer prints and writes.

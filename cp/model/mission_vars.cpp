@@ -228,6 +228,7 @@ void MissionVars::postLegTiming(Home home) {
   for (int a = 0; a < in.agentCount(); ++a) {
     timing.type.push_back(in.agent(a).type);
     timing.mobile.push_back(in.isMobile(a));
+    timing.startGroup.push_back(in.agent(a).startGroup);
   }
   for (int t = 0; t < in.typeCount(); ++t) {
     std::vector<int> tt(static_cast<std::size_t>(L * L));
@@ -353,7 +354,7 @@ void MissionVars::postModelConstraints(Home home) {
   }
 }
 
-// Symmetry: agents of one type with one start are interchangeable; keep the lexicographically
+// Symmetry: agents of one type with one start (and start group) are interchangeable; keep the lexicographically
 // largest (assignment column, then route) first. Valid because no constraint names an agent.
 void MissionVars::postSymmetryBreaking(Home home) {
   const auto& in = *instance_;
@@ -367,7 +368,7 @@ void MissionVars::postSymmetryBreaking(Home home) {
     for (int b = a + 1; b < in.agentCount(); ++b) {
       const auto& x = in.agent(a);
       const auto& y = in.agent(b);
-      if (x.type != y.type || x.start != y.start) continue;
+      if (x.type != y.type || x.start != y.start || x.startGroup != y.startGroup) continue;  // docked ones differ
       rel(home, signature(a), IRT_GQ, signature(b));
       break;  // chain to the next interchangeable agent only
     }
