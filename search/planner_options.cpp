@@ -279,6 +279,9 @@ std::vector<OptionSpec> buildTable() {
   t.push_back(intOpt({"model.agent-sequencing-limit", "",
                       "post agent sequencing only with at most this many (agent, requirement pair) facts (0 = no limit)", ""},
                      REDPLAN_REF(model.agentSequencingLimit), 0, 1e12));
+  t.push_back(boolOpt({"model.fleet-bound", "",
+                       "bounds from the fleet's size: agents two requirements must share travel between them; energy and SAF bounded per number of used agents", ""},
+                      REDPLAN_REF(model.fleetBound)));
   t.push_back(intOpt({"model.horizon-max", "", "upper bound of every timepoint in seconds (0 = derived)", ""},
                      REDPLAN_REF(model.horizonMaxSeconds), 0, 2e9));
   t.push_back(intOpt({"model.safety-resolution", "", "SAF is an integer in [0, this]", ""},

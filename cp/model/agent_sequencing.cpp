@@ -4,12 +4,14 @@
 // between them, so tau(r2.from) - tau(r1.to) >= its shortest travel l1 -> l2. Once assignments are
 // fixed this bounds the horizon before any route is branched; the per-gap leg timing only sees
 // travel between consecutive fixed positions. The same facts bound the durations that contain them
-// (propagators/layer_distance.hpp), which the reliability bound reads.
+// (propagators/layer_distance.hpp), which the reliability bound reads. The shared-travel facts
+// (cp/model/fleet_bounds.hpp: requirements that must share an agent) join them there.
 #include <gecode/minimodel.hh>
 
 #include <algorithm>
 
 #include "cp/model/cost_bounds.hpp"
+#include "cp/model/fleet_bounds.hpp"
 #include "cp/model/mission_vars.hpp"
 #include "propagators/layer_distance.hpp"
 
@@ -22,9 +24,13 @@ void MissionVars::postAgentSequencing(Home home, const IntVarArgs& durations) {
   const int R = in.requirementCount(), L = in.locationCount();
   const int cap = std::max(0, in.horizonMax) + 1;  // "unreachable" clipped: times >= cap fails
   const auto closure = travelClosureSeconds(in);
-  // A redundant bound: above model.agent-sequencing-limit facts it costs more (posting, memory,
-  // every clone) than it prunes, so it is left out (model_options.hpp).
-  if (const long long limit = in.options.agentSequencingLimit; limit > 0) {
+  propagators::LayerDistanceData facts;
+  BoolVarArgs factBools;
+  postSharedTravel(home, *this, facts.facts, factBools);
+  // The per-agent facts are a redundant bound: above model.agent-sequencing-limit of them they cost
+  // more (posting, memory, every clone) than they prune, so they are left out (model_options.hpp).
+  bool perAgent = in.options.agentSequencing;
+  if (const long long limit = in.options.agentSequencingLimit; perAgent && limit > 0) {
     long long n = 0;
     for (int r1 = 0; r1 < R; ++r1)
       for (int r2 = 0; r2 < R; ++r2) {
@@ -32,11 +38,9 @@ void MissionVars::postAgentSequencing(Home home, const IntVarArgs& durations) {
         const auto& q2 = in.requirement(r2);
         if (r1 != r2 && q1.location != q2.location && in.layerOf(q1.to) <= in.layerOf(q2.from)) n += in.agentCount();
       }
-    if (n > limit) return;
+    perAgent = n <= limit;
   }
-  propagators::LayerDistanceData facts;
-  BoolVarArgs factBools;
-  for (int a = 0; a < in.agentCount(); ++a) {
+  for (int a = 0; a < in.agentCount() && perAgent; ++a) {
     const auto& d = closure[static_cast<std::size_t>(in.agent(a).type)];
     for (int r1 = 0; r1 < R; ++r1)
       for (int r2 = 0; r2 < R; ++r2) {

@@ -27,6 +27,8 @@ struct ModelOptions {
   /// redundant bound, and on generated (8,64,12,64) missions its ~150 000 facts made posting,
   /// root propagation and every clone cost seconds (docs/design/search.md). 0 = no limit.
   long long agentSequencingLimit = 50000;
+  /// Shared-travel facts and the fleet profile (cp/model/fleet_bounds.hpp): bounds from the fleet's size.
+  bool fleetBound = true;
   int horizonMaxSeconds = 0;     ///< upper bound on every timepoint [s]; 0: derived (docs/design/model.md)
   int safetyResolution = 100000; ///< SAF is an integer in [0, safetyResolution]
   /// Restriction SAF >= this (0 = none); `redplan pareto` tightens it point by point, so
