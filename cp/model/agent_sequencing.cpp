@@ -27,7 +27,20 @@ void MissionVars::postAgentSequencing(Home home, const IntVarArgs& durations) {
   propagators::LayerDistanceData facts;
   BoolVarArgs factBools;
   postSharedTravel(home, *this, facts.facts, factBools);
-  for (int a = 0; a < in.agentCount() && in.options.agentSequencing; ++a) {
+  // The per-agent facts are a redundant bound: above model.agent-sequencing-limit of them they cost
+  // more (posting, memory, every clone) than they prune, so they are left out (model_options.hpp).
+  bool perAgent = in.options.agentSequencing;
+  if (const long long limit = in.options.agentSequencingLimit; perAgent && limit > 0) {
+    long long n = 0;
+    for (int r1 = 0; r1 < R; ++r1)
+      for (int r2 = 0; r2 < R; ++r2) {
+        const auto& q1 = in.requirement(r1);
+        const auto& q2 = in.requirement(r2);
+        if (r1 != r2 && q1.location != q2.location && in.layerOf(q1.to) <= in.layerOf(q2.from)) n += in.agentCount();
+      }
+    perAgent = n <= limit;
+  }
+  for (int a = 0; a < in.agentCount() && perAgent; ++a) {
     const auto& d = closure[static_cast<std::size_t>(in.agent(a).type)];
     for (int r1 = 0; r1 < R; ++r1)
       for (int r2 = 0; r2 < R; ++r2) {
