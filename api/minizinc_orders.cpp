@@ -32,8 +32,17 @@ void takeLegRestrictions(std::vector<cp::SearchRestriction>& own, const std::vec
 
 MiniZincExport exportModelOf(const Loaded& loaded, const PlannerOptions& options, std::ostream* progress) {
   MiniZincExport out;
-  const auto& base = loaded.instance;
-  if (!base) return out;
+  if (!loaded.instance) return out;
+  // The export writes the layered leg timing (redplan_leg_timing: every leg ends by the next
+  // layer), so its restrictions are those of solve with model.transit-legs = 0: where solve's
+  // default lets legs span layers (agent clocks), the export names one-leg-per-gap instead.
+  std::shared_ptr<const ModelInstance> base = loaded.instance;
+  if (base->transitLegs) {
+    auto layered = std::make_shared<ModelInstance>(*base);
+    layered->transitLegs = false;
+    layered->options.transitLegs = 0;
+    base = std::move(layered);
+  }
   // Timepoint orders: as solve, every linear extension when there are at most model.max-orders.
   const cp::TimepointOrder order = cp::timepointOrderOf(*base);
   const int maxOrders = options.model.maxOrders;
@@ -63,6 +72,7 @@ MiniZincExport exportModelOf(const Loaded& loaded, const PlannerOptions& options
     if (loneCarrier && loaded.mission) {
       PlannerOptions so = options;
       so.search.strategy = search::Strategy::Bab;
+      so.model.transitLegs = 0;  // the layered model the export writes
       if (progress)
         *progress << fmt::format("export-mzn: running redplan's search (bab, time limit {} s) for the waypoint layers "
                                  "its lone-carrier deepening ends with\n", so.search.timeLimitSeconds);

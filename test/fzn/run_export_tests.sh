@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # redplan export-mzn on every tiny mission (missions/tiny), run by ctest as fzn_export:
 #   - `minizinc --solver redplan` on the export reaches redplan's optimum: the exact score of its
-#     best solution equals the cost of `redplan solve --strategy bab` within 1e-6 where redplan
+#     best solution equals the cost of `redplan solve --model.transit-legs 0 --strategy bab` (the layered
+#     leg timing the export writes) within 1e-6 where redplan
 #     proves optimality, and it is UNSATISFIABLE where redplan proves infeasibility;
 #   - the FlatZinc compiled for redplan calls the redplan_ globals (no silent decomposition);
 #   - the export's header names the restrictions redplan solve names;
@@ -48,7 +49,7 @@ agree() {
 
 for mission in "$src"/missions/tiny/*.xml; do
   name=$(basename "$mission" .xml)
-  "$build/redplan" solve "$mission" --strategy bab --time-limit 60 --json >"$tmp/$name.json" 2>/dev/null
+  "$build/redplan" solve "$mission" --model.transit-legs 0 --strategy bab --time-limit 60 --json >"$tmp/$name.json" 2>/dev/null
   st=$(sed -n 's/^  "status": "\([a-z-]*\)",\{0,1\}$/\1/p' "$tmp/$name.json" | head -1)
   cost=$(sed -n 's/^ *"cost": \(-\{0,1\}[0-9][0-9.e+-]*\),\{0,1\}$/\1/p' "$tmp/$name.json" | head -1)
   "$build/redplan" export-mzn "$mission" -o "$tmp/$name.mzn" 2>"$tmp/$name.export.err" \
@@ -85,7 +86,7 @@ done
 # order (--max-orders 0, solve's model.max-orders = 0), and a fixed waypoint count below what the
 # lone-carrier lemma asks for.
 po=$src/missions/tiny/partial-order-visits-a.xml
-"$build/redplan" solve "$po" --strategy bab --model.max-orders 0 --json >"$tmp/po0.json" 2>/dev/null
+"$build/redplan" solve "$po" --model.transit-legs 0 --strategy bab --model.max-orders 0 --json >"$tmp/po0.json" 2>/dev/null
 cost=$(sed -n 's/^ *"cost": \(-\{0,1\}[0-9][0-9.e+-]*\),\{0,1\}$/\1/p' "$tmp/po0.json" | head -1)
 "$build/redplan" export-mzn "$po" --max-orders 0 -o "$tmp/po0.mzn" 2>/dev/null
 grep -q '^%   timepoint-order: ' "$tmp/po0.mzn" || { echo "FAIL --max-orders 0: the header does not name timepoint-order"; status=1; }
@@ -99,7 +100,7 @@ grep -q '^%   legs-per-gap: at most 2 legs' "$tmp/f1.mzn" || { echo "FAIL --wayp
 docked=$tmp/relay-docked.xml
 awk '/<\/resource-requirement>/ && !done { print; print "      <start-coalition/>"; done = 1; next } { print }' \
   "$src/missions/tiny/relay-three-sites.xml" >"$docked"
-"$build/redplan" solve "$docked" --strategy bab --time-limit 60 --json >"$tmp/docked.json" 2>/dev/null
+"$build/redplan" solve "$docked" --model.transit-legs 0 --strategy bab --time-limit 60 --json >"$tmp/docked.json" 2>/dev/null
 st=$(sed -n 's/^  "status": "\([a-z-]*\)",\{0,1\}$/\1/p' "$tmp/docked.json" | head -1)
 cost=$(sed -n 's/^ *"cost": \(-\{0,1\}[0-9][0-9.e+-]*\),\{0,1\}$/\1/p' "$tmp/docked.json" | head -1)
 "$build/redplan" export-mzn "$docked" -o "$tmp/docked.mzn" 2>/dev/null
