@@ -59,9 +59,10 @@ TEST_CASE("solve cli: a mission the layered model covers exactly exits 0, status
   CHECK(v.code == 0);
 }
 
-TEST_CASE("solve cli: a mission where two rovers move exits 8, status optimal-under-restriction, the restriction named") {
-  const fs::path plan = tempFile("two.json");
-  Run r = runRedplan("solve " + tiny("two-rovers-image.xml") + " --time-limit 30 --out " + plan.string());
+TEST_CASE("solve cli: two carriers with payloads exit 8, status optimal-under-restriction, the restriction named") {
+  // relay-three-sites: two SherpaTT carry payloads, and no lemma bounds the legs that could help.
+  const fs::path plan = tempFile("relay.json");
+  Run r = runRedplan("solve " + tiny("relay-three-sites.xml") + " --time-limit 30 --out " + plan.string());
   CHECK(r.code == 8);
   CHECK(r.out.find("status: optimal-under-restriction\n") != std::string::npos);
   CHECK(r.out.find("status: optimal\n") == std::string::npos);
@@ -72,14 +73,29 @@ TEST_CASE("solve cli: a mission where two rovers move exits 8, status optimal-un
   CHECK(j["status"] == "optimal-under-restriction");
   REQUIRE(j["restrictions"].size() >= 1);
   CHECK(j["restrictions"][0]["id"] == "one-leg-per-gap");
-  Run v = runRedplan("verify " + tiny("two-rovers-image.xml") + " " + plan.string());
+  Run v = runRedplan("verify " + tiny("relay-three-sites.xml") + " " + plan.string());
   CHECK(v.code == 0);
-  Run js = runRedplan("solve " + tiny("two-rovers-image.xml") + " --time-limit 30 --json");
+  Run js = runRedplan("solve " + tiny("relay-three-sites.xml") + " --time-limit 30 --json");
   CHECK(js.code == 8);
   const auto s = nlohmann::json::parse(js.out);
   CHECK(s["status"] == "optimal-under-restriction");
   CHECK(s["bound_under_restriction"] == true);
   CHECK(s["restrictions"][0]["id"] == "one-leg-per-gap");
+}
+
+TEST_CASE("solve cli: two rovers with nothing to carry are exact with legs across layers, restricted without") {
+  // two-rovers-image: lemma "no cargo" (docs/design/model.md), exit 0 and no restriction; the
+  // layered model alone (model.transit-legs 0) names one leg per gap and exits 8.
+  Run exact = runRedplan("solve " + tiny("two-rovers-image.xml") + " --time-limit 30 --json");
+  CHECK(exact.code == 0);
+  const auto e = nlohmann::json::parse(exact.out);
+  CHECK(e["status"] == "optimal");
+  CHECK(e["restrictions"].empty());
+  Run layered = runRedplan("solve " + tiny("two-rovers-image.xml") + " --time-limit 30 --model.transit-legs 0 --json");
+  CHECK(layered.code == 8);
+  const auto l = nlohmann::json::parse(layered.out);
+  CHECK(l["status"] == "optimal-under-restriction");
+  CHECK(l["restrictions"][0]["id"] == "one-leg-per-gap");
 }
 
 TEST_CASE("solve cli: the flow check's counters are in --json and the summary, zero when it is off") {
