@@ -43,20 +43,21 @@ MiniZincExport exportModelOf(const Loaded& loaded, const PlannerOptions& options
     layered->options.transitLegs = 0;
     base = std::move(layered);
   }
-  // Timepoint orders: as solve, every linear extension when there are at most model.max-orders.
+  // Timepoint orders: the ones solve searches (cp::selectOrders), else one.
   const cp::TimepointOrder order = cp::timepointOrderOf(*base);
-  const int maxOrders = options.model.maxOrders;
-  const auto count = order.countExtensions(static_cast<std::uint64_t>(std::max(1, maxOrders)) + 1);
+  const cp::OrderSelection selected = cp::selectOrders(*base, options.model.maxOrders);
   std::vector<std::shared_ptr<const ModelInstance>> orders;
   cp::OrderCoverage coverage;
-  if (count > 1 && count <= static_cast<std::uint64_t>(maxOrders)) {
-    order.forEachExtension([&](const std::vector<int>& classOrder) {
+  if (selected.complete) {
+    // No admitted order: no plan exists; the first order's model says so (its occupancy fails).
+    const auto classOrders = selected.orders.empty() ? std::vector<std::vector<int>>{order.firstExtension()} : selected.orders;
+    for (const auto& classOrder : classOrders) {
       auto copy = std::make_shared<ModelInstance>(*base);
       copy->layerOrder = order.layerOrder(classOrder);
       orders.push_back(std::move(copy));
-      return true;
-    });
+    }
     coverage.allExtensions = true;
+    coverage.orders = classOrders;
   } else {
     orders.push_back(base);
   }

@@ -49,9 +49,9 @@ int groupTravel(const AgentClocksData& d, const std::vector<int>& members, int m
   return tt;
 }
 
-/// The forward pass over full positions, generic in the clock value: `Clock` supports
-/// departAt(k) (the layer time tau_k), later(x, y) (max), plus(x, c).
-/// Returns ready[a][k] for every agent and layer.
+/// The forward pass over full positions, generic in the clock value: `Ops` gives zero(), layer(k)
+/// (the layer time tau_k), later(x, y) (max) and plus(x, c). Returns ready[a][k] for every agent
+/// and layer.
 template <class Ops>
 std::vector<std::vector<typename Ops::Value>> forward(const AgentClocksData& d, const std::vector<std::vector<int>>& pos,
                                                       const Ops& ops) {
@@ -178,11 +178,12 @@ ExecStatus AgentClocks::propagate(Space& home, const ModEventDelta&) {
   // Lower bounds of the clocks. A group's certain members: both positions fixed, same move.
   // Its rho uses the members whose history is fixed, each keyed by the leg it arrived on taken as
   // shared (finer keys only add coalitions), so it never exceeds the real one.
-  std::vector<long long> lb(static_cast<std::size_t>(A), 0);
   std::vector<long long> key(static_cast<std::size_t>(A));
   std::vector<bool> historyFixed(static_cast<std::size_t>(A), true);
   for (int a = 0; a < A; ++a) key[static_cast<std::size_t>(a)] = startCoalitionKey(a, d.timing);
+  // lbAt[a][k]: a lower bound of ready[a][k].
   std::vector<std::vector<long long>> lbAt(static_cast<std::size_t>(A), std::vector<long long>(static_cast<std::size_t>(K), 0));
+  auto lb = [&](int a, int k) -> long long& { return lbAt[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)]; };
   for (int k = 0; k + 1 < K; ++k) {
     std::map<int, std::vector<int>> moves;
     for (int a = 0; a < A; ++a) {
@@ -190,7 +191,7 @@ ExecStatus AgentClocks::propagate(Space& home, const ModEventDelta&) {
       IntView& p1 = at(a, k + 1);
       if (p0.assigned() && p1.assigned() && p0.val() != p1.val()) moves[p0.val() * L + p1.val()].push_back(a);
     }
-    std::vector<long long> next = lb;
+    for (int a = 0; a < A; ++a) lb(a, k + 1) = lb(a, k);
     std::vector<std::pair<int, long long>> newKeys;
     const long long tk = tau_[k].min();
     for (const auto& [move, members] : moves) {
@@ -199,37 +200,34 @@ ExecStatus AgentClocks::propagate(Space& home, const ModEventDelta&) {
       // Mobile members alone: their own leg is a lower bound whatever else joins.
       for (int a : members)
         if (d.timing.mobile[static_cast<std::size_t>(a)])
-          next[static_cast<std::size_t>(a)] = std::max(tk, lb[static_cast<std::size_t>(a)]) + travelOf(d, a, move);
+          lb(a, k + 1) = std::max(tk, lb(a, k)) + travelOf(d, a, move);
       if (carried) {
         std::vector<long long> keys;
         long long latest = 0;
         for (int a : members) {
-          latest = std::max(latest, lb[static_cast<std::size_t>(a)]);
+          latest = std::max(latest, lb(a, k));
           if (historyFixed[static_cast<std::size_t>(a)]) keys.push_back(key[static_cast<std::size_t>(a)]);
         }
         const long long departure = std::max(tk, latest + reconfigurationSeconds(keys, d.timing));
         const long long arrival = departure + groupTravel(d, members, move);
-        for (int a : members) next[static_cast<std::size_t>(a)] = std::max(next[static_cast<std::size_t>(a)], arrival);
+        for (int a : members) lb(a, k + 1) = std::max(lb(a, k + 1), arrival);
       }
       for (int a : members) newKeys.push_back({a, static_cast<long long>(k) * L * L + move});
     }
     for (const auto& [a, kk] : newKeys) key[static_cast<std::size_t>(a)] = kk;
-    for (int a = 0; a < A; ++a) {
+    for (int a = 0; a < A; ++a)
       if (!at(a, k + 1).assigned()) historyFixed[static_cast<std::size_t>(a)] = false;
-      lbAt[static_cast<std::size_t>(a)][static_cast<std::size_t>(k + 1)] = next[static_cast<std::size_t>(a)];
-    }
-    lb = std::move(next);
   }
   // Needed layers: served requirements' first layers, and the last layer.
   for (int a = 0; a < A; ++a) {
-    const long long last = lbAt[static_cast<std::size_t>(a)][static_cast<std::size_t>(K - 1)];
+    const long long last = lb(a, K - 1);
     if (last > Int::Limits::max) return ES_FAILED;
     GECODE_ME_CHECK(tau_[K - 1].gq(home, static_cast<int>(last)));
     for (int r = 0; r < R; ++r) {
       Int::BoolView s = serves_[r * A + a];
       if (s.zero()) continue;
       const int m = d.firstLayer[static_cast<std::size_t>(r)];
-      const long long need = lbAt[static_cast<std::size_t>(a)][static_cast<std::size_t>(m)];
+      const long long need = lb(a, m);
       if (s.one()) {
         if (need > Int::Limits::max) return ES_FAILED;
         GECODE_ME_CHECK(tau_[m].gq(home, static_cast<int>(need)));

@@ -115,11 +115,11 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
     }
     warmStart = &*hintFromFile;
   }
-  std::optional<double> hintCost;
+  std::optional<cp::ScoreBreakdown> hintScore;  // the hint's score when it is a valid plan
   if (warmStart != nullptr) {
     result.stats.warmStartLevel = 0;
     const auto report = cp::verifyPlan(*mission, *warmStart, options.model.semantics);
-    if (report.valid()) hintCost = report.score.cost;
+    if (report.valid()) hintScore = report.score;
   }
   result.restrictions = cp::searchRestrictions(instance);
   result.stats.eMaxKwh = instance.eMaxKwh;
@@ -156,34 +156,24 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
   // Timepoint orders: one search per linear extension of the qualitative network when it allows
   // several (up to model.max-orders), sharing the incumbent; a totally ordered mission runs once.
   const cp::TimepointOrder order = cp::timepointOrderOf(instance);
-  const auto maxOrders = static_cast<std::size_t>(std::max(0, options.model.maxOrders));
   // The orders worth a search: those in which the requirements active together can share the
-  // agents (cp::occupancyAdmits; the others have no plan), found among at most kVisit extensions.
-  constexpr std::uint64_t kVisit = 100000;
-  std::vector<std::vector<int>> admitted;
-  bool enumerated = order.unique();
-  if (!order.unique() && maxOrders > 0) {
-    std::uint64_t visited = 0;
-    enumerated = order.forEachExtension([&](const std::vector<int>& classOrder) {
-      if (++visited > kVisit) return false;
-      if (cp::occupancyAdmits(instance, order.layerOrder(classOrder))) admitted.push_back(classOrder);
-      return admitted.size() <= maxOrders;
-    });
-  }
+  // agents (cp::occupancyAdmits; the others have no plan).
+  const cp::OrderSelection selected = cp::selectOrders(instance, options.model.maxOrders);
+  const auto& admitted = selected.orders;
   std::vector<std::shared_ptr<const cp::ModelInstance>> instances;
   // Every order's model is posted before the search (the most promising first), so all of them
   // together must stay within model.max-size; otherwise one order, named as a restriction.
   const bool allFit = options.model.maxModelSize <= 0 ||
                       static_cast<double>(size.total()) * static_cast<double>(admitted.size()) <=
                           static_cast<double>(options.model.maxModelSize);
-  if (!order.unique() && enumerated && admitted.empty()) {
+  if (selected.complete && admitted.empty()) {
     // No order of the timepoints lets the requirements share the agents: no plan exists.
     result.restrictions.clear();
     result.status = SolveStatus::Infeasible;
     result.stats.modelSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
     return result;
   }
-  if (!order.unique() && enumerated && admitted.size() <= maxOrders && allFit) {
+  if (selected.complete && allFit) {
     for (const auto& classOrder : admitted) {
       auto copy = std::make_shared<cp::ModelInstance>(instance);
       copy->layerOrder = order.layerOrder(classOrder);
@@ -399,12 +389,12 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
   }
   result.stats.modelSeconds = std::chrono::duration<double>(runStart - t0).count();
   auto keepHint = [&] {
-    if (!hintCost || (result.best && result.best->cost.cost <= *hintCost + 1e-9)) return;
+    if (!hintScore || (result.best && result.best->cost.cost <= hintScore->cost + 1e-9)) return;
     // A valid hint the search did not match (it lies outside the model's restrictions, or the
     // budget ran out): return it, claiming nothing about optimality.
     cp::Plan plan = *warmStart;
     plan.options = options.model.semantics;
-    const auto score = cp::verifyPlan(*mission, plan, plan.options).score;
+    const auto& score = *hintScore;  // verified above with these options
     plan.cost.cost = score.cost;
     plan.cost.sat = score.sat;
     plan.cost.saf = score.saf;

@@ -65,6 +65,34 @@ bool triangleInequality(const ModelInstance& in) {
   return true;
 }
 
+/// Some agent (only an immobile one, if `immobileOnly`) can serve a non-start requirement away
+/// from its start: a plan may need to move (or carry) it.
+bool someoneServesAway(const ModelInstance& in, bool immobileOnly) {
+  for (const auto& a : in.agents) {
+    if (immobileOnly && in.types[static_cast<std::size_t>(a.type)].mobile) continue;
+    for (const auto& r : in.requirements)
+      if (!r.start && r.location != a.start && canServe(in, a.type, r)) return true;
+  }
+  return false;
+}
+
+/// Some min-access constraint asks for arrivals.
+bool asksArrivals(const ModelInstance& in) {
+  return std::any_of(in.constraints.begin(), in.constraints.end(), [](const ModelCardinalityConstraint& c) {
+    return c.kind == ModelCardinalityConstraint::Kind::MinAccess && c.value > 0;
+  });
+}
+
+/// A move can only cost (alpha >= 0), no arrival is asked for, every requirement must hold.
+bool movesOnlyCost(const ModelInstance& in) {
+  return in.options.semantics.alpha >= 0 && !in.options.semantics.allowPartial && !asksArrivals(in);
+}
+
+bool anyMobile(const ModelInstance& in) {
+  return std::any_of(in.agents.begin(), in.agents.end(),
+                     [&](const ModelAgent& a) { return in.types[static_cast<std::size_t>(a.type)].mobile; });
+}
+
 /// The conditions the lone-mover lemmas share (docs/design/model.md, "Exactness"): exactly one
 /// available mobile agent, a move can only cost (alpha >= 0), no arrival is asked for, every
 /// requirement must hold, and the mover is pinned (present somewhere, serving) at every layer
@@ -78,10 +106,7 @@ int loneMover(const ModelInstance& in, bool needPinning) {
     if (mover >= 0) return -1;
     mover = a;
   }
-  if (mover < 0) return -1;
-  if (in.options.semantics.alpha < 0 || in.options.semantics.allowPartial) return -1;
-  for (const auto& c : in.constraints)
-    if (c.kind == ModelCardinalityConstraint::Kind::MinAccess && c.value > 0) return -1;
+  if (mover < 0 || !movesOnlyCost(in)) return -1;
   if (!needPinning) return mover;
   int lastStart = 0;
   for (const auto& r : in.requirements) lastStart = std::max(lastStart, in.layerOf(r.from));
@@ -91,35 +116,15 @@ int loneMover(const ModelInstance& in, bool needPinning) {
   return mover;
 }
 
-/// No immobile agent can serve a non-start requirement away from its start: nothing is worth carrying.
-bool nothingToCarry(const ModelInstance& in) {
-  for (const auto& a : in.agents) {
-    if (in.types[static_cast<std::size_t>(a.type)].mobile) continue;
-    for (const auto& r : in.requirements)
-      if (!r.start && r.location != a.start && canServe(in, a.type, r)) return false;
-  }
-  return true;
-}
-
-/// A move can only cost (alpha >= 0), no arrival is asked for, every requirement must hold.
-bool movesOnlyCost(const ModelInstance& in) {
-  if (in.options.semantics.alpha < 0 || in.options.semantics.allowPartial) return false;
-  for (const auto& c : in.constraints)
-    if (c.kind == ModelCardinalityConstraint::Kind::MinAccess && c.value > 0) return false;
-  return true;
-}
-
 /// The conditions of the lemma "no cargo" (docs/design/model.md), whatever the leg timing.
 bool noCargoConditions(const ModelInstance& in) {
-  const bool anyMobile = std::any_of(in.agents.begin(), in.agents.end(),
-                                     [&](const ModelAgent& a) { return in.types[static_cast<std::size_t>(a.type)].mobile; });
-  return anyMobile && movesOnlyCost(in) && nothingToCarry(in) && triangleInequality(in);
+  return anyMobile(in) && movesOnlyCost(in) && !someoneServesAway(in, true) && triangleInequality(in);
 }
 
 }  // namespace
 
 bool loneMoverLemmaHolds(const ModelInstance& in) {
-  return loneMover(in, true) >= 0 && triangleInequality(in) && nothingToCarry(in);
+  return loneMover(in, true) >= 0 && triangleInequality(in) && !someoneServesAway(in, true);
 }
 
 bool noCargoLemmaHolds(const ModelInstance& in) { return in.transitLegs && noCargoConditions(in); }
@@ -243,18 +248,26 @@ bool occupancyAdmits(const ModelInstance& in, const std::vector<int>& layerOrder
   return true;
 }
 
+OrderSelection selectOrders(const ModelInstance& in, int maxOrders) {
+  OrderSelection out;
+  const TimepointOrder order = timepointOrderOf(in);
+  if (order.unique() || maxOrders <= 0) return out;
+  constexpr std::uint64_t kVisit = 100000;
+  const auto cap = static_cast<std::size_t>(maxOrders);
+  std::uint64_t visited = 0;
+  out.complete = order.forEachExtension([&](const std::vector<int>& classOrder) {
+    if (++visited > kVisit) return false;
+    if (occupancyAdmits(in, order.layerOrder(classOrder))) out.orders.push_back(classOrder);
+    return out.orders.size() <= cap;
+  });
+  return out;
+}
+
 bool stationaryLemmaHolds(const ModelInstance& in) {
   // Nothing mobile: every leg needs a mobile carrier, so no valid plan has one.
-  const bool anyMobile = std::any_of(in.agents.begin(), in.agents.end(),
-                                     [&](const ModelAgent& a) { return in.types[static_cast<std::size_t>(a.type)].mobile; });
-  if (!anyMobile) return true;
-  if (in.options.semantics.alpha < 0) return false;  // a pointless move would then pay (E rewarded)
-  for (const auto& c : in.constraints)
-    if (c.kind == ModelCardinalityConstraint::Kind::MinAccess && c.value > 0) return false;
-  for (const auto& a : in.agents)
-    for (const auto& r : in.requirements)
-      if (!r.start && r.location != a.start && canServe(in, a.type, r)) return false;
-  return true;
+  if (!anyMobile(in)) return true;
+  // alpha < 0 would reward a pointless move (E rewarded); allow-partial is fine here.
+  return in.options.semantics.alpha >= 0 && !asksArrivals(in) && !someoneServesAway(in, false);
 }
 
 bool horizonLemmaHolds(const ModelInstance& in) {

@@ -27,6 +27,17 @@ struct OrderCoverage {
 /// requirement holds). Such orders need no search (docs/design/model.md, "Every order, searched").
 [[nodiscard]] bool occupancyAdmits(const ModelInstance& in, const std::vector<int>& layerOrder);
 
+/// The class orders of a network with several linear extensions that a search must cover: those
+/// occupancyAdmits, found among at most 100 000 extensions. `complete`: every extension was
+/// visited and at most `maxOrders` were admitted (then `orders` holds them, possibly none: no plan
+/// exists); otherwise one order only is searched and `timepoint-order` is named. Used by
+/// `search::solve` and by the MiniZinc export, so both cover the same orders.
+struct OrderSelection {
+  bool complete = false;
+  std::vector<std::vector<int>> orders;
+};
+[[nodiscard]] OrderSelection selectOrders(const ModelInstance& in, int maxOrders);
+
 /// The restrictions of the layered model of `in` (ids: docs/plan-format.md, "Restrictions").
 [[nodiscard]] std::vector<SearchRestriction> searchRestrictions(const ModelInstance& in,
                                                                 OrderCoverage coverage = {});
