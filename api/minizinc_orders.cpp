@@ -74,6 +74,7 @@ MiniZincExport exportModelOf(const Loaded& loaded, const PlannerOptions& options
       PlannerOptions so = options;
       so.search.strategy = search::Strategy::Bab;
       so.model.transitLegs = 0;  // the layered model the export writes
+      so.search.relaxationProof = false;  // the export names the restrictions of its own model
       if (progress)
         *progress << fmt::format("export-mzn: running redplan's search (bab, time limit {} s) for the waypoint layers "
                                  "its lone-carrier deepening ends with\n", so.search.timeLimitSeconds);

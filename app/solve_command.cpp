@@ -218,6 +218,10 @@ void printSummary(const search::SolveResult& r, const search::PlannerOptions& o,
             : r.stats.warmStartLevel == 1 ? "first incumbent with the hint's assignments and positions"
                                           : "first incumbent with the hint's assignments")
         << "\n";
+  if (r.stats.relaxation != "not-tried")  // search/relaxation_proof.hpp
+    out << fmt::format("proof by relaxation: {}{} ({} nodes, {:.2f}s)\n", r.stats.relaxation,
+                       r.stats.relaxationDetail.empty() ? "" : ": " + r.stats.relaxationDetail, r.stats.relaxationNodes,
+                       r.stats.relaxationSeconds);
   if (const auto& f = r.stats.flow; f.checks + f.lpChecks + f.suggestions > 0)
     out << fmt::format("flow: {} exact and {} LP checks failed {} nodes, {} brancher solves, {:.2f}s; "
                        "nogoods learnt {} used {}\n",
@@ -272,6 +276,8 @@ json summaryJson(const search::SolveResult& r, const search::PlannerOptions& o,
                  {"time_to_best", e.timeToBestSeconds < 0 ? json(nullptr) : json(e.timeToBestSeconds)},
                  {"elapsed", e.elapsedSeconds}, {"model_seconds", r.stats.modelSeconds}};
   j["e_max"] = {{"kwh", r.stats.eMaxKwh}, {"rule", r.stats.eMaxRule}};
+  j["relaxation"] = {{"outcome", r.stats.relaxation}, {"detail", r.stats.relaxationDetail},
+                     {"nodes", r.stats.relaxationNodes}, {"seconds", r.stats.relaxationSeconds}};
   if (r.stats.warmStartLevel >= 0) j["warm_start"] = {{"level", r.stats.warmStartLevel}, {"hint_kept", r.stats.warmStartKept}};
   const auto& f = r.stats.flow;
   j["flow"] = {{"checks", f.checks},           {"lp_checks", f.lpChecks},

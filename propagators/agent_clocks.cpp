@@ -36,6 +36,10 @@ bool allMobile(const AgentClocksData& d, const std::vector<int>& members) {
   return std::all_of(members.begin(), members.end(), [&](int a) { return d.timing.mobile[static_cast<std::size_t>(a)]; });
 }
 
+int releaseOf(const AgentClocksData& d, int a) {
+  return static_cast<std::size_t>(a) < d.release.size() ? d.release[static_cast<std::size_t>(a)] : 0;
+}
+
 int travelOf(const AgentClocksData& d, int a, int move) {
   const auto& t = d.timing;
   return t.travel[static_cast<std::size_t>(t.type[static_cast<std::size_t>(a)])][static_cast<std::size_t>(move)];
@@ -69,7 +73,8 @@ std::vector<std::vector<typename Ops::Value>> forward(const AgentClocksData& d, 
       if (allMobile(d, members)) {
         for (int a : members) {
           const auto ai = static_cast<std::size_t>(a);
-          ready[ai][static_cast<std::size_t>(k + 1)] = ops.plus(ops.later(ops.layer(k), ready[ai][static_cast<std::size_t>(k)]), travelOf(d, a, move));
+          const V departure = ops.later(ops.later(ops.layer(k), ready[ai][static_cast<std::size_t>(k)]), ops.constant(releaseOf(d, a)));
+          ready[ai][static_cast<std::size_t>(k + 1)] = ops.plus(departure, travelOf(d, a, move));
           newKeys.push_back({a, ownLegKey(a, k, K)});
         }
         continue;
@@ -78,7 +83,10 @@ std::vector<std::vector<typename Ops::Value>> forward(const AgentClocksData& d, 
       for (int a : members) keys.push_back(key[static_cast<std::size_t>(a)]);
       const int rho = reconfigurationSeconds(keys, d.timing);
       V departure = ops.layer(k);
-      for (int a : members) departure = ops.later(departure, ops.plus(ready[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)], rho));
+      for (int a : members) {
+        departure = ops.later(departure, ops.plus(ready[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)], rho));
+        departure = ops.later(departure, ops.constant(releaseOf(d, a)));
+      }
       const V arrival = ops.plus(departure, groupTravel(d, members, move));
       for (int a : members) {
         ready[static_cast<std::size_t>(a)][static_cast<std::size_t>(k + 1)] = arrival;
@@ -95,6 +103,7 @@ struct NumericOps {
   using Value = double;
   const std::vector<double>& tau;
   Value zero() const { return 0.0; }
+  Value constant(int c) const { return c; }
   Value layer(int k) const { return tau[static_cast<std::size_t>(k)]; }
   Value later(Value x, Value y) const { return std::max(x, y); }
   Value plus(Value x, int c) const { return x + c; }
@@ -104,6 +113,7 @@ struct NumericOps {
 struct SymbolicOps {
   using Value = std::map<int, long long>;
   Value zero() const { return {{-1, 0}}; }
+  Value constant(int c) const { return {{-1, c}}; }
   Value layer(int k) const { return {{k, 0}}; }
   Value later(Value x, const Value& y) const {
     for (const auto& [j, c] : y) {
@@ -200,15 +210,16 @@ ExecStatus AgentClocks::propagate(Space& home, const ModEventDelta&) {
       // Mobile members alone: their own leg is a lower bound whatever else joins.
       for (int a : members)
         if (d.timing.mobile[static_cast<std::size_t>(a)])
-          lb(a, k + 1) = std::max(tk, lb(a, k)) + travelOf(d, a, move);
+          lb(a, k + 1) = std::max({tk, lb(a, k), static_cast<long long>(releaseOf(d, a))}) + travelOf(d, a, move);
       if (carried) {
         std::vector<long long> keys;
-        long long latest = 0;
+        long long latest = 0, release = 0;
         for (int a : members) {
           latest = std::max(latest, lb(a, k));
+          release = std::max(release, static_cast<long long>(releaseOf(d, a)));
           if (historyFixed[static_cast<std::size_t>(a)]) keys.push_back(key[static_cast<std::size_t>(a)]);
         }
-        const long long departure = std::max(tk, latest + reconfigurationSeconds(keys, d.timing));
+        const long long departure = std::max({tk, release, latest + reconfigurationSeconds(keys, d.timing)});
         const long long arrival = departure + groupTravel(d, members, move);
         for (int a : members) lb(a, k + 1) = std::max(lb(a, k + 1), arrival);
       }
@@ -309,6 +320,8 @@ void agentClocks(Home home, const IntVarArgs& pos, const IntVarArgs& tau, const 
   for (const auto& t : data.timing.travel)
     if (static_cast<int>(t.size()) != data.timing.locations * data.timing.locations)
       throw ArgumentError("agentClocks", "travel table is not locations x locations");
+  if (!data.release.empty() && static_cast<int>(data.release.size()) != A)
+    throw ArgumentError("agentClocks", "release is not one time per agent");
   for (auto t : data.timing.type)
     if (t < 0 || static_cast<std::size_t>(t) >= data.timing.travel.size()) throw ArgumentError("agentClocks", "unknown type");
   GECODE_POST;

@@ -11,7 +11,7 @@
 //   mobile agents only travels as one leg per agent, since a mobile agent carries itself and a
 //   joint leg only adds rho and the slowest speed):
 //     ready[b][k+1] = max(tau_k, max over b in G of ready[b][k] + rho(G)) + travel(G)
-//   (rho from the coalitions the members arrived in, semantics §1; travel of the slowest mobile
+//   (and never before the agent's release time, 0 unless relaxed; rho from the coalitions the members arrived in, semantics §1; travel of the slowest mobile
 //   member). An agent must have arrived where it is *needed*: for every requirement r it serves,
 //   ready[a][first(r)] <= tau(first(r)) (presence then holds through r, whose layers pin the
 //   position), and every agent has arrived by the last layer, ready[a][K-1] <= tau(K-1).
@@ -36,6 +36,9 @@ struct AgentClocksData {
   LegTimingData timing;          ///< locations, per-agent type and mobility, travel, rho (layer unused)
   int layers = 0;                ///< K
   std::vector<int> firstLayer;   ///< per requirement: the layer of its start timepoint
+  /// Per agent: no leg of it departs before this time [s] (empty: 0 for all). Used by the
+  /// carry-free relaxation (cp/model/relaxation.hpp); every departure is max(..., release).
+  std::vector<int> release;
 };
 
 /// Checker: the clocks of a full position matrix pos[agent][layer] hold, given which agent serves

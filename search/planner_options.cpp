@@ -220,6 +220,10 @@ std::vector<OptionSpec> buildTable() {
                       REDPLAN_REF(search.constructive)));
   t.push_back(intOpt({"search.constructive-fails", "", "lns: fail limit of the first descent from the greedy plan", ""},
                      REDPLAN_REF(search.constructiveFails), 1, 1e9));
+  t.push_back(boolOpt({"search.relaxation-proof", "",
+                       "where the search ends under a leg restriction, search the carry-free relaxation for a "
+                       "cheaper plan; if it has none, the answer is exact (optimal or infeasible)", ""},
+                      REDPLAN_REF(search.relaxationProof)));
   t.push_back(choiceOpt({"search.branching", "branching",
                          "branchers: staged (compositions, agents, routes layer by layer), model-default, or "
                          "staged-agent-routes (routes agent by agent, immobile ones from the transport flow)", ""},

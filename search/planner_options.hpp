@@ -74,6 +74,9 @@ struct SearchOptions {
   bool payloadAffinity = true;        ///< staged: payloads stay with their carriers, carriers fetch waiting loads
   bool constructive = true;           ///< LNS: first plan from the constructive greedy (search/constructive.hpp)
   std::int64_t constructiveFails = 1000;  ///< fail budget of the first descent from the greedy's plan
+  /// Where the search ends under a leg restriction, search the carry-free relaxation
+  /// (cp/model/relaxation.hpp) for a cheaper plan; none proves the answer exact.
+  bool relaxationProof = true;
   Branching branching = Branching::Staged;  ///< which branching is posted on the root
   std::string warmStartFile;          ///< plan JSON seeding the search (search/warm_start.hpp); empty = none
 };

@@ -12,6 +12,7 @@
 #include "cp/model/model_size.hpp"
 #include "cp/plan/tidy.hpp"
 #include "cp/model/restrictions.hpp"
+#include "search/relaxation_proof.hpp"
 #include "cp/model/timepoint_order.hpp"
 #include "cp/model/waypoints.hpp"
 #include "cp/plan/verifier.hpp"
@@ -46,6 +47,13 @@ FlowStats flowStats(const cp::MissionModel& root) {
     out.nogoodsUsed = ng->used();
   }
   return out;
+}
+
+/// The restrictions are leg restrictions only (what the proof by relaxation can remove).
+bool onlyLegRestrictions(const std::vector<cp::SearchRestriction>& rs) {
+  return !rs.empty() && std::all_of(rs.begin(), rs.end(), [](const cp::SearchRestriction& r) {
+    return r.id == "one-leg-per-gap" || r.id == "legs-per-gap";
+  });
 }
 
 }  // namespace
@@ -386,6 +394,26 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
           rs.push_back(cp::horizonRestriction(*inst));
           break;
         }
+  }
+  // Proof by relaxation: the search ended under a leg restriction only; if the carry-free
+  // relaxation (cp/model/relaxation.hpp) has no plan cheaper than the incumbent (none at all
+  // without one), no plan of the mission has, and the answer is exact.
+  if (options.search.relaxationProof && complete && onlyLegRestrictions(result.restrictions)) {
+    SearchOptions so = options.search;
+    const double used = std::chrono::duration<double>(Clock::now() - runStart).count();
+    if (so.timeLimitSeconds <= 0 || used < so.timeLimitSeconds) {
+      if (so.timeLimitSeconds > 0) so.timeLimitSeconds -= used;
+      if (so.nodeLimit > 0) so.nodeLimit = std::max<std::int64_t>(1, so.nodeLimit - static_cast<std::int64_t>(total.nodes));
+      if (so.failLimit > 0) so.failLimit = std::max<std::int64_t>(1, so.failLimit - static_cast<std::int64_t>(total.fails));
+      std::optional<int> below;
+      if (best) below = best->cost().val();
+      const auto proof = proveByRelaxation(instances, below, so, options.seed);
+      result.stats.relaxation = std::string(toString(proof.outcome));
+      result.stats.relaxationDetail = proof.detail;
+      result.stats.relaxationNodes = proof.stats.nodes;
+      result.stats.relaxationSeconds = proof.stats.elapsedSeconds;
+      if (proof.outcome == RelaxationOutcome::Proved) result.restrictions.clear();
+    }
   }
   result.stats.modelSeconds = std::chrono::duration<double>(runStart - t0).count();
   auto keepHint = [&] {

@@ -67,6 +67,12 @@ struct Stats {
   /// 1 or 2 the level whose plan became the first incumbent.
   int warmStartLevel = -1;
   bool warmStartKept = false;       ///< the hint itself was returned (the search found nothing better)
+  /// Proof by relaxation (search/relaxation_proof.hpp): "not-tried", "not-applicable", "proved",
+  /// "refuted", "limit-reached"; with the reason it does not apply, and its search effort.
+  std::string relaxation = "not-tried";
+  std::string relaxationDetail;
+  std::uint64_t relaxationNodes = 0;
+  double relaxationSeconds = 0;
 };
 
 /// What a run produced.

@@ -321,7 +321,7 @@ FleetProfileTable fleetProfileTable(const ModelInstance& in, int maxEntries) {
         for (const auto& f : q.reliability) {
           long long avail = 0;
           for (int t = 0; t < T && t < static_cast<int>(f.perType.size()); ++t) {
-            const bool mobile = in.types[static_cast<std::size_t>(t)].mobile;
+            const bool mobile = in.types[static_cast<std::size_t>(t)].psiMobile();
             const int extra = mobile ? in.options.psiMobile : in.options.psiImmobile;
             const int n = std::min({(*c)[static_cast<std::size_t>(t)] + std::max(0, extra), q.maxCount[static_cast<std::size_t>(t)],
                                     pool[static_cast<std::size_t>(t)]});

@@ -6,6 +6,7 @@
 #include "cp/model/mission_vars.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <stdexcept>
 
@@ -164,7 +165,7 @@ void MissionVars::postCompositions(Home home) {
     IntVarArgs extraMobile, extraImmobile;
     for (int t = 0; t < T; ++t) {
       IntVar extra = expr(home, count(r, t) - composition(r, t));
-      (in.types[static_cast<std::size_t>(t)].mobile ? extraMobile : extraImmobile) << extra;
+      (in.types[static_cast<std::size_t>(t)].psiMobile() ? extraMobile : extraImmobile) << extra;
     }
     if (extraMobile.size() > 0) linear(home, extraMobile, IRT_LQ, in.options.psiMobile);
     if (extraImmobile.size() > 0) linear(home, extraImmobile, IRT_LQ, in.options.psiImmobile);
@@ -247,6 +248,8 @@ void MissionVars::postLegTiming(Home home) {
     clocks.timing = std::move(timing);
     clocks.layers = in.layerCount();
     for (const auto& req : in.requirements) clocks.firstLayer.push_back(in.layerOf(req.from));
+    if (std::any_of(in.agents.begin(), in.agents.end(), [](const ModelAgent& a) { return a.releaseSeconds > 0; }))
+      for (const auto& a : in.agents) clocks.release.push_back(a.releaseSeconds);
     IntVarArgs taus;
     for (int k = 0; k < in.layerCount(); ++k) taus << layerTime(k);
     propagators::agentClocks(home, positions_, taus, assignment_, std::move(clocks));
@@ -310,6 +313,21 @@ void MissionVars::postUsed(Home home) {
     for (int k = 0; k + 1 < in.layerCount(); ++k) reasons << expr(home, position(a, k) != position(a, k + 1));
     if (reasons.size() == 0) rel(home, used_[a], IRT_EQ, 0);
     else rel(home, BOT_OR, reasons, used_[a]);
+  }
+  // Carry-free relaxation (relaxation.hpp): an agent that moves there on its own is carried in
+  // the mission, by a carrier that then takes part.
+  BoolVarArgs carriers;
+  for (int a = 0; a < in.agentCount(); ++a)
+    if (in.isMobile(a) && !in.typeOf(a).relaxedCarried && in.typeOf(a).capacity > 0) carriers << used_[a];
+  if (carriers.size() == 0) return;
+  std::optional<BoolVar> anyCarrier;
+  for (int a = 0; a < in.agentCount(); ++a) {
+    if (!in.typeOf(a).relaxedCarried) continue;
+    if (!anyCarrier) {
+      anyCarrier = BoolVar(home, 0, 1);
+      rel(home, BOT_OR, carriers, *anyCarrier);
+    }
+    for (int k = 0; k + 1 < in.layerCount(); ++k) rel(home, expr(home, position(a, k) != position(a, k + 1)) >> *anyCarrier);
   }
 }
 

@@ -38,6 +38,12 @@ struct ModelAgentType {
   std::vector<int> limitCapacity;
   /// ... and whether this type belongs to class d (0/1) when carried.
   std::vector<int> limitMember;
+  /// Only in the carry-free relaxation (cp/model/relaxation.hpp): an immobile type that moves on
+  /// its own there. It still counts as immobile for psi_notm.
+  bool relaxedCarried = false;
+
+  /// Counts against psi_m (mobile) rather than psi_notm in a requirement's redundancy cap.
+  [[nodiscard]] bool psiMobile() const { return mobile && !relaxedCarried; }
 };
 
 /// One atomic agent.
@@ -48,6 +54,9 @@ struct ModelAgent {
   /// Starts docked with the other agents of this start group (the mission index of its start
   /// requirement, marked <start-coalition/>), or -1: on its own (LegTimingData::startGroup).
   int startGroup = -1;
+  /// No leg of this agent departs before this time [s] (0 except in the carry-free relaxation,
+  /// cp/model/relaxation.hpp, where it stands for the carrier's approach and the docking rho).
+  int releaseSeconds = 0;
 };
 
 /// A linear row over the type counts of one requirement: sum_m coef[m] * n_m (>= | <=) bound.

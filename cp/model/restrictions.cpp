@@ -21,7 +21,7 @@ namespace {
 bool canServe(const ModelInstance& in, int t, const ModelRequirement& r) {
   const auto ti = static_cast<std::size_t>(t);
   if (r.maxCount[ti] <= 0) return false;
-  const int psi = in.types[ti].mobile ? in.options.psiMobile : in.options.psiImmobile;
+  const int psi = in.types[ti].psiMobile() ? in.options.psiMobile : in.options.psiImmobile;
   if (psi > 0) return true;
   return std::any_of(r.compositions.begin(), r.compositions.end(), [&](const std::vector<int>& c) { return c[ti] > 0; });
 }

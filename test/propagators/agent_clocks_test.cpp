@@ -28,41 +28,59 @@ AgentClocksData smallData(std::vector<int> firstLayer) {
   d.firstLayer = std::move(firstLayer);
   return d;
 }
+
+/// Every assignment of three agents on two locations over three layers (layer 0 at location 0),
+/// tau_1 <= tau1Max, tau_2 <= tau2Max, and who serves the two requirements: the propagator
+/// against the checker.
+void checkAllAssignments(const AgentClocksData& data, int tau1Max, int tau2Max) {
+  std::vector<std::pair<int, int>> dom;
+  for (int a = 0; a < 3; ++a) {
+    dom.push_back({0, 0});
+    dom.push_back({0, 1});
+    dom.push_back({0, 1});
+  }
+  dom.push_back({0, 0});
+  dom.push_back({0, tau1Max});
+  dom.push_back({0, tau2Max});
+  for (int i = 0; i < 6; ++i) dom.push_back({0, 1});
+  auto posOf = [](const std::vector<int>& a) {
+    return std::vector<std::vector<int>>{{a[0], a[1], a[2]}, {a[3], a[4], a[5]}, {a[6], a[7], a[8]}};
+  };
+  auto servesOf = [](const std::vector<int>& a) {
+    return std::vector<std::vector<int>>{{a[12], a[13], a[14]}, {a[15], a[16], a[17]}};
+  };
+  checkPropagator(dom,
+                  [&](CheckSpace& s) {
+                    Gecode::IntVarArgs pos, tau;
+                    Gecode::BoolVarArgs serves;
+                    for (int i = 0; i < 9; ++i) pos << s.x[i];
+                    for (int i = 9; i < 12; ++i) tau << s.x[i];
+                    for (int i = 12; i < 18; ++i) serves << s.boolOf(i);
+                    agentClocks(s, pos, tau, serves, data);
+                  },
+                  [&](const std::vector<int>& a) {
+                    return agentClocksHold(data, posOf(a), servesOf(a), {a[9], a[10], a[11]});
+                  },
+                  300);
+}
 }  // namespace
 
 TEST_SUITE("propagators") {
   TEST_CASE("agent clocks: arrival by the layers where an agent is needed, on every assignment") {
     const AgentClocksData data = smallData({1, 2});
-    // x: positions agent-major (layers 0..2, layer 0 fixed at 0), tau_0..tau_2, serves r0 (3), r1 (3).
-    std::vector<std::pair<int, int>> dom;
-    for (int a = 0; a < 3; ++a) {
-      dom.push_back({0, 0});
-      dom.push_back({0, 1});
-      dom.push_back({0, 1});
-    }
-    dom.push_back({0, 0});
-    dom.push_back({0, 3});
-    dom.push_back({0, 6});
-    for (int i = 0; i < 6; ++i) dom.push_back({0, 1});
-    auto posOf = [](const std::vector<int>& a) {
-      return std::vector<std::vector<int>>{{a[0], a[1], a[2]}, {a[3], a[4], a[5]}, {a[6], a[7], a[8]}};
-    };
-    auto servesOf = [](const std::vector<int>& a) {
-      return std::vector<std::vector<int>>{{a[12], a[13], a[14]}, {a[15], a[16], a[17]}};
-    };
-    checkPropagator(dom,
-                    [&](CheckSpace& s) {
-                      Gecode::IntVarArgs pos, tau;
-                      Gecode::BoolVarArgs serves;
-                      for (int i = 0; i < 9; ++i) pos << s.x[i];
-                      for (int i = 9; i < 12; ++i) tau << s.x[i];
-                      for (int i = 12; i < 18; ++i) serves << s.boolOf(i);
-                      agentClocks(s, pos, tau, serves, data);
-                    },
-                    [&](const std::vector<int>& a) {
-                      return agentClocksHold(data, posOf(a), servesOf(a), {a[9], a[10], a[11]});
-                    },
-                    300);
+    checkAllAssignments(data, 3, 6);
+  }
+
+  TEST_CASE("agent clocks: release times delay every departure, on every assignment") {
+    // The carry-free relaxation's release (cp/model/relaxation.hpp): agent 1 leaves no earlier
+    // than 2 s, the immobile agent 2 no earlier than 1 s.
+    AgentClocksData data = smallData({2, 1});
+    data.release = {0, 2, 1};
+    const std::vector<std::vector<int>> pos{{0, 0, 0}, {0, 1, 1}, {0, 0, 0}};
+    CHECK(agentClockTimes(data, pos, {0, 1, 5})[1][1] == doctest::Approx(5));  // max(0, 0, 2) + 3
+    CHECK(agentClocksHold(data, pos, {{0, 1, 0}, {0, 0, 0}}, {0, 1, 5}));
+    CHECK_FALSE(agentClocksHold(data, pos, {{0, 1, 0}, {0, 0, 0}}, {0, 1, 4}));
+    checkAllAssignments(data, 4, 8);
   }
 
   TEST_CASE("agent clocks: a leg may span a layer where the agent is not needed") {
