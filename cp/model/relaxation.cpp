@@ -19,11 +19,15 @@ std::shared_ptr<const ModelInstance> carryFreeRelaxation(const ModelInstance& in
     return fail("the instance has waypoint layers");
   // The carriers: available mobile agents with a capacity. An immobile agent on a leg travels no
   // faster than the slowest carrier on it, so no faster than the fastest carrier of the pool.
+  // An agent that demands no capacity may ride with any mobile agent: then every one is a carrier.
+  const bool freeRiders = std::any_of(in.types.begin(), in.types.end(), [](const ModelAgentType& t) {
+    return !t.mobile && t.demand <= 0;
+  });
   std::vector<int> carriers;
   double fastest = 0.0;
   for (int a = 0; a < in.agentCount(); ++a) {
     const auto& ty = in.typeOf(a);
-    if (!ty.mobile || ty.capacity <= 0 || ty.velocity <= 0) continue;
+    if (!ty.mobile || (ty.capacity <= 0 && !freeRiders) || ty.velocity <= 0) continue;
     carriers.push_back(a);
     fastest = std::max(fastest, ty.velocity);
   }
@@ -46,6 +50,7 @@ std::shared_ptr<const ModelInstance> carryFreeRelaxation(const ModelInstance& in
     // Nobody is carried in the relaxation; a carrier keeps its capacity only to be known as one
     // (an agent that moves there on its own makes some carrier take part, mission_vars.cpp).
     std::fill(ty.limitMember.begin(), ty.limitMember.end(), 0);
+    if (freeRiders && ty.mobile && !ty.relaxedCarried) ty.capacity = std::max(ty.capacity, 1);
   }
   for (int a = 0; a < in.agentCount(); ++a) {
     if (in.isMobile(a) || carriers.empty()) continue;
