@@ -45,6 +45,17 @@ std::vector<std::uint32_t> availableByType(const Mission& m) {
   return n;
 }
 
+/// Index in spec.modelConstraints of the constraint declared at mc.pos (the builder keeps the file's order).
+std::size_t specIndexOfModelConstraint(const MissionSpec& spec, const ModelConstraint& mc) {
+  for (std::size_t i = 0; i < spec.modelConstraints.size(); ++i) {
+    const auto& p = spec.modelConstraints[i].pos;
+    if (p.line == mc.pos.line && p.column == mc.pos.column && spec.modelConstraints[i].kind == mc.kind &&
+        spec.modelConstraints[i].model == mc.model && spec.modelConstraints[i].value == mc.value)
+      return i;
+  }
+  return spec.modelConstraints.size();
+}
+
 }  // namespace
 
 std::vector<InfeasibilityReason> reasonsBeforeSearch(const Mission& m) {
@@ -102,6 +113,35 @@ std::vector<InfeasibilityReason> reasonsBeforeSearch(const Mission& m) {
                                          "available agent can carry ({})", reqLabel(m, r), want, e.name, want - here,
                                          anyMobile ? "the mobile agents have no transport capacity"
                                                    : "no available agent is mobile"));
+    }
+  }
+  // Max-access: every agent that serves a requirement at L without starting at L arrives at L at
+  // least once (its route starts at its start location), whatever the timepoint order or the legs.
+  for (const auto& mc : m.modelConstraints()) {
+    if (mc.kind != ModelConstraintKind::MaxAccess) continue;
+    std::vector<bool> ofType(m.pool().size(), false);
+    for (const auto& e : m.pool()) ofType[e.id.index()] = model.isSubClassOf(e.type, mc.model);
+    for (auto l : mc.locations) {
+      std::uint32_t here = 0;  // agents of the type that start at l need not arrive there
+      for (const auto& a : m.agents())
+        if (a.available() && ofType[a.type.index()] && a.start == l) ++here;
+      for (const auto& r : m.requirements()) {
+        if (r.start || r.location != l) continue;
+        std::uint32_t need = 0;
+        for (const auto& e : m.pool())
+          if (ofType[e.id.index()]) need += std::min(r.minCount[e.id.index()], available[e.id.index()]);
+        if (need <= here || need - here <= static_cast<std::uint32_t>(mc.value)) continue;
+        InfeasibilityReason reason;
+        reason.kind = "too-many-arrivals";
+        reason.message = fmt::format("{} needs {} {} agents there and {} of them start{} there, so at least {} "
+                                     "arrive, but max-access allows {} arrival{} of {} at {}",
+                                     reqLabel(m, r), need, model.shortName(mc.model), here, here == 1 ? "s" : "",
+                                     need - here, mc.value, mc.value == 1 ? "" : "s", model.shortName(mc.model),
+                                     m.location(l).name);
+        reason.pos = mc.pos;
+        reason.element = {MissionElement::Kind::ModelConstraint, specIndexOfModelConstraint(m.spec(), mc)};
+        out.push_back(std::move(reason));
+      }
     }
   }
   return out;

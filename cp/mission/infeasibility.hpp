@@ -2,7 +2,8 @@
 // Why a mission cannot be planned, as far as that is known without search: a requirement asks for
 // functionalities that no composition of the available agents provides, for more agents of a type
 // than are available, or for an immobile agent at a place it cannot reach because nothing can
-// carry it. Each reason points at the mission element it comes from (a MissionElement, an index
+// carry it, or for more arrivals at a location than a max-access constraint allows (agents serving
+// a requirement there that do not start there must arrive). Each reason points at the mission element it comes from (a MissionElement, an index
 // into the MissionSpec), so that callers can drop elements and re-check (search/explain.hpp) and
 // tests can confirm that the element is necessary. These checks are sound, not complete: an empty
 // answer means only that the reason, if any, needs the search.
@@ -29,7 +30,7 @@ struct MissionElement {
 
 /// One reason a mission has no plan.
 struct InfeasibilityReason {
-  std::string kind;         ///< "unprovidable", "too-few-agents", "no-carrier", or an element kind
+  std::string kind;         ///< "unprovidable", "too-few-agents", "no-carrier", "too-many-arrivals", or an element kind
   std::string message;      ///< one sentence naming the requirement, types and functionalities
   SourcePos pos;            ///< where the element is written
   MissionElement element;   ///< the element the reason rests on (besides the start requirements)

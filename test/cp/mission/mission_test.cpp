@@ -5,29 +5,17 @@
 
 #include "cp/mission/mission.hpp"
 #include "orgmodel/vocabulary.hpp"
+#include "rover_box_model.hpp"
 
 using namespace redplan;
 using namespace redplan::cp;
 
 namespace {
-const std::string kRover = "urn:t#Rover", kBox = "urn:t#Box", kCam = "urn:t#Camera", kDrill = "urn:t#Drill";
-
-std::shared_ptr<const orgmodel::OrganizationModel> model() {
-  auto m = std::make_shared<orgmodel::OrganizationModel>();
-  m->iri = "urn:t";
-  for (const auto& t : {kRover, kBox}) {
-    orgmodel::AgentType a;
-    a.iri = t;
-    a.properties[orgmodel::vocab::kNominalVelocity] = t == kRover ? 2.0 : 0.0;
-    m->agentTypes[t] = a;
-    m->classes[t] = orgmodel::ClassInfo{t, {}, {}, t.substr(6)};
-  }
-  for (const auto& f : {kCam, kDrill}) {
-    m->functionalities[f] = orgmodel::Functionality{f, {}};
-    m->classes[f] = orgmodel::ClassInfo{f, {}, {}, f.substr(6)};
-  }
-  return m;
-}
+using test::kBox;
+using test::kCam;
+using test::kDrill;
+using test::kRover;
+std::shared_ptr<const orgmodel::OrganizationModel> model() { return test::roverBoxModel(); }
 
 MissionSpec spec() {
   MissionSpec s;
@@ -36,15 +24,7 @@ MissionSpec spec() {
   s.locations = {{"depot", CoordinateKind::Cartesian, 0, 0, 0, 0, 0, "", {}},
                  {"site", CoordinateKind::Cartesian, 30, 40, 0, 0, 0, "", {}},
                  {"spare", CoordinateKind::Cartesian, 1, 1, 0, 0, 0, "", {}}};
-  auto req = [](int id, const char* loc, const char* f, const char* t, std::vector<MissionSpec::ResourceItem> r) {
-    MissionSpec::RequirementItem item;
-    item.id = id;
-    item.location = loc;
-    item.from = f;
-    item.to = t;
-    item.resources = std::move(r);
-    return item;
-  };
+  const auto req = test::requirementItem;
   s.requirements = {req(0, "depot", "t0", "t1", {{kRover, 2, std::nullopt, {}}, {kBox, 2, std::nullopt, {}}}),
                     req(1, "site", "t2", "t3", {{kBox, 1, 3, {}}, {kCam, 1, std::nullopt, {}}}),
                     req(2, "site", "t2", "t3", {{kBox, 2, 2, {}}, {kDrill, 1, std::nullopt, {}}})};
