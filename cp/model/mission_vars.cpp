@@ -9,6 +9,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "cp/model/agent_classes.hpp"
 #include "cp/model/cost_bounds.hpp"
 #include "cp/model/fleet_bounds.hpp"
 #include "cp/model/position_value.hpp"
@@ -385,8 +386,9 @@ void MissionVars::postModelConstraints(Home home) {
   }
 }
 
-// Symmetry: agents of one type with one start (and start group) are interchangeable; keep the lexicographically
-// largest (assignment column, then route) first. Valid because no constraint names an agent.
+// Symmetry: the agents of a class (one type, start and start group, cp/model/agent_classes.hpp) are
+// interchangeable; keep the lexicographically largest (assignment column, then route) first. Valid
+// because no constraint names an agent.
 void MissionVars::postSymmetryBreaking(Home home) {
   const auto& in = *instance_;
   auto signature = [&](int a) {
@@ -395,15 +397,12 @@ void MissionVars::postSymmetryBreaking(Home home) {
     for (int k = 1; k < in.layerCount(); ++k) s << position(a, k);
     return s;
   };
-  for (int a = 0; a < in.agentCount(); ++a) {
-    for (int b = a + 1; b < in.agentCount(); ++b) {
-      const auto& x = in.agent(a);
-      const auto& y = in.agent(b);
-      if (x.type != y.type || x.start != y.start || x.startGroup != y.startGroup) continue;  // docked ones differ
-      rel(home, signature(a), IRT_GQ, signature(b));
-      break;  // chain to the next interchangeable agent only
-    }
-  }
+  // Each member is chained to the next member of its class only, posted in agent order.
+  std::vector<int> next(static_cast<std::size_t>(in.agentCount()), -1);
+  for (const auto& c : agentClasses(in))
+    for (std::size_t i = 0; i + 1 < c.agents.size(); ++i) next[static_cast<std::size_t>(c.agents[i])] = c.agents[i + 1];
+  for (int a = 0; a < in.agentCount(); ++a)
+    if (const int b = next[static_cast<std::size_t>(a)]; b >= 0) rel(home, signature(a), IRT_GQ, signature(b));
 }
 
 // Reliability and SAF: reliability per requirement over its duration; SAF is the least over the
