@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "cp/model/cost_bounds.hpp"
 #include "cp/model/mission_vars.hpp"
+#include "cp/model/visit_bounds.hpp"
 #include "propagators/reliability_bound.hpp"
 
 namespace redplan::cp {
@@ -31,6 +33,15 @@ std::vector<const std::vector<int>*> fitting(const ModelRequirement& q, const st
     if (ok) out.push_back(&c);
   }
   return out;
+}
+
+/// The carrier-visit routing floor over the time floors of one pool (cp/model/visit_bounds.hpp).
+long long routedHorizon(const ModelInstance& in, const std::vector<int>& pool,
+                        const std::vector<std::vector<const std::vector<int>*>>& fit, const TimeFloors& floors,
+                        const std::vector<std::vector<int>>& closure, long long& budget,
+                        std::map<std::vector<long long>, long long>* memo) {
+  const VisitRouting routing{pool, floors.earliest, floors.tail, floors.earliest.back(), &closure};
+  return visitHorizonFloor(in, carrierVisits(in, fit, floors.duration), routing, budget, 10, memo);
 }
 
 bool profileApplies(const ModelInstance& in) {
@@ -217,6 +228,12 @@ TimeFloors timeFloors(const ModelInstance& in, const std::vector<SharedTravel>& 
   };
   out.earliest = longest(0, true);
   if (out.earliest.back() > in.horizonMax) out.feasible = false;
+  out.tail.assign(static_cast<std::size_t>(K), 0);
+  for (int k = K - 2; k >= 0; --k) {
+    auto& t = out.tail[static_cast<std::size_t>(k)];
+    t = out.tail[static_cast<std::size_t>(k + 1)];
+    for (const auto& e : edges[static_cast<std::size_t>(k)]) t = std::max(t, e.w + out.tail[static_cast<std::size_t>(e.to)]);
+  }
   std::vector<std::vector<long long>> from(static_cast<std::size_t>(K));
   for (const auto& q : in.requirements) {
     auto& d = from[static_cast<std::size_t>(in.layerOf(q.from))];
@@ -224,6 +241,19 @@ TimeFloors timeFloors(const ModelInstance& in, const std::vector<SharedTravel>& 
     out.duration.push_back(d[static_cast<std::size_t>(in.layerOf(q.to))]);
   }
   return out;
+}
+
+long long poolHorizonFloor(const ModelInstance& in, const std::vector<int>& pool, bool visits) {
+  long long budget = 20'000'000, routeBudget = 400'000'000;
+  std::vector<std::vector<const std::vector<int>*>> fit;
+  for (const auto& q : in.requirements) {
+    fit.push_back(fitting(q, q.start ? in.agentsPerType() : pool));
+    if (!q.start && fit.back().empty()) return static_cast<long long>(in.horizonMax) + 1;
+  }
+  const auto floors = timeFloors(in, sharedTravel(in, pool, budget), occupancyTravel(in, pool, budget));
+  if (!floors.feasible) return static_cast<long long>(in.horizonMax) + 1;
+  if (!visits) return floors.earliest.back();
+  return routedHorizon(in, pool, fit, floors, travelClosureSeconds(in), routeBudget, nullptr);
 }
 
 FleetProfileTable fleetProfileTable(const ModelInstance& in, int maxEntries) {
@@ -253,6 +283,9 @@ FleetProfileTable fleetProfileTable(const ModelInstance& in, int maxEntries) {
   const int resolution = in.options.safetyResolution;
   const double hMax = std::max(0, in.horizonMax);
   long long budget = 20'000'000;  // composition-pair checks over all vectors (about a second at most)
+  long long routeBudget = 400'000'000;  // routing steps over all vectors (about a second at most)
+  std::map<std::vector<long long>, long long> routeMemo;
+  const auto closure = travelClosureSeconds(in);
   std::vector<int> u(table.types.size(), 0);
   for (long long v = 0; v < vectors; ++v) {
     // u: the v-th vector (mixed radix over the enumerated types).
@@ -307,6 +340,9 @@ FleetProfileTable fleetProfileTable(const ModelInstance& in, int maxEntries) {
     if (!possible) continue;
     const auto floors = timeFloors(in, sharedTravel(in, pool, budget), occupancyTravel(in, pool, budget));
     if (!floors.feasible) continue;
+    // The used mobile agents make every carrier visit (cp/model/visit_bounds.hpp).
+    const long long horizon = routedHorizon(in, pool, fit, floors, closure, routeBudget, &routeMemo);
+    if (horizon > in.horizonMax) continue;
     // SAF ceiling: per requirement its best fitting composition with every count at its cap.
     double saf = 1.0;
     for (int r = 0; r < in.requirementCount(); ++r) {
@@ -341,7 +377,7 @@ FleetProfileTable fleetProfileTable(const ModelInstance& in, int maxEntries) {
       enumeratedWatts += std::max(0.0, in.types[static_cast<std::size_t>(table.types[i])].powerWatts) * u[i];
     // A hair below the true sum, so that a different summation order in the model never exceeds it.
     e.watts = (enumeratedWatts + otherWatts) * (1.0 - 1e-9);
-    e.horizon = static_cast<int>(std::min<long long>(floors.earliest.back(), Int::Limits::max));
+    e.horizon = static_cast<int>(std::min<long long>(horizon, Int::Limits::max));
     e.safety = static_cast<int>(std::clamp(std::floor(saf * resolution + 1e-6), 0.0, static_cast<double>(resolution)));
     table.data.entries.push_back(std::move(e));
   }

@@ -68,9 +68,16 @@ struct TimeFloors {
   bool feasible = true;                 ///< false: the facts contradict the layer order or horizon
   std::vector<long long> earliest;      ///< per layer [s]
   std::vector<long long> duration;      ///< per requirement: tau(to) - tau(from) [s]
+  std::vector<long long> tail;          ///< per layer: H - tau(layer) [s] (longest path to the last layer)
 };
 [[nodiscard]] TimeFloors timeFloors(const ModelInstance& in, const std::vector<SharedTravel>& facts,
                                     const std::vector<LayerFact>& layerFacts);
+
+/// The horizon floor of plans that use at most pool[t] agents of type t (non-start requirements
+/// are served by used agents): the time floors' horizon (shared and occupancy travel with this
+/// pool) and, with `visits`, the carrier-visit routing floor (cp/model/visit_bounds.hpp);
+/// horizonMax + 1 when no such plan fits the horizon cap. What fleetProfileTable uses per vector.
+[[nodiscard]] long long poolHorizonFloor(const ModelInstance& in, const std::vector<int>& pool, bool visits);
 
 /// The fleet profile: the mobile types enumerated (those with agents) and one entry per used-count
 /// vector that is not impossible. Empty `types` and entries when it does not apply (allow-partial,

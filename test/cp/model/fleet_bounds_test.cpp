@@ -5,7 +5,8 @@
 // tiny missions' solved plans and the corpus'. On every verified plan: each shared-travel fact
 // holds on its times, and for the plan's own used counts u the profile has an entry whose horizon,
 // power and SAF bounds hold. The root bound never exceeds a proved optimum, and it is strictly
-// stronger than without the fleet bounds on generated missions (the issue-11 gap).
+// stronger than without the fleet bounds on generated missions (the issue-11 gap). The carrier-visit
+// routing floor (cp/model/visit_bounds.hpp) on the same plans and on exact small cases.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -15,6 +16,8 @@
 #include <set>
 #include <sstream>
 #include <string>
+
+#include <fmt/format.h>
 
 #include "cp/generator/generator.hpp"
 #include "cp/mission/mission_reader.hpp"
@@ -31,11 +34,6 @@
 using namespace redplan;
 
 namespace {
-
-int indexOf(const std::vector<std::string>& names, const std::string& n) {
-  const auto it = std::find(names.begin(), names.end(), n);
-  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
-}
 
 struct Checked {
   int facts = 0;    // shared-travel facts checked
@@ -56,6 +54,40 @@ bool followsLayers(const cp::ModelInstance& in, const cp::Plan& plan) {
     last = *t;
   }
   return true;
+}
+
+/// Agents serving a non-start requirement or moving, per type (the plan's own used counts).
+std::vector<int> usedCounts(const cp::ModelInstance& in, const cp::Plan& plan) {
+  std::set<std::string> used;
+  for (const auto& q : plan.requirements) {
+    bool start = false;
+    for (const auto& mr : in.requirements) start = start || (mr.id == q.id && mr.start);
+    if (start || !q.satisfied) continue;
+    used.insert(q.agents.begin(), q.agents.end());
+  }
+  for (const auto& route : plan.agents)
+    for (const auto& stay : route.stays)
+      if (stay.location != route.stays.front().location) used.insert(route.agent);
+  std::vector<int> out(static_cast<std::size_t>(in.typeCount()), 0);
+  for (const auto& a : in.agents)
+    if (used.count(a.name)) ++out[static_cast<std::size_t>(a.type)];
+  return out;
+}
+
+/// A generated mission (TransTerrA model) with its witness plan.
+cp::GeneratedMission generated(int n, int p, int l, int r, std::uint32_t seed) {
+  static const auto model =
+      orgmodel::loadOrganizationModel(std::string(cp::kDefaultOrganizationModel), orgmodel::Catalog::fromEnvironment());
+  REQUIRE(model.model);
+  cp::GeneratorOptions g;
+  g.mobile = n;
+  g.payloads = p;
+  g.sites = l;
+  g.requirements = r;
+  g.seed = seed;
+  auto out = cp::generateMission(g, model.model);
+  REQUIRE(out.generated);
+  return std::move(*out.generated);
 }
 
 /// Every fleet bound on one valid plan (E, H and SAF as the verifier scores them).
@@ -80,22 +112,9 @@ void checkFleetBoundsHold(const cp::ModelInstance& in, const cp::Mission& missio
   }
   const auto table = cp::fleetProfileTable(in);
   if (table.types.empty()) return;
-  // The plan's used counts: agents serving a non-start requirement or moving.
-  std::vector<std::string> agentNames;
-  for (const auto& a : in.agents) agentNames.push_back(a.name);
-  std::set<int> used;
-  for (const auto& q : plan.requirements) {
-    bool start = false;
-    for (const auto& mr : in.requirements) start = start || (mr.id == q.id && mr.start);
-    if (start || !q.satisfied) continue;
-    for (const auto& n : q.agents) used.insert(indexOf(agentNames, n));
-  }
-  for (const auto& route : plan.agents)
-    for (const auto& stay : route.stays)
-      if (stay.location != route.stays.front().location) used.insert(indexOf(agentNames, route.agent));
+  const auto perType = usedCounts(in, plan);
   std::vector<int> u;
-  for (int t : table.types)
-    u.push_back(static_cast<int>(std::count_if(used.begin(), used.end(), [&](int a) { return a >= 0 && in.agent(a).type == t; })));
+  for (int t : table.types) u.push_back(perType[static_cast<std::size_t>(t)]);
   const auto entry = std::find_if(table.data.entries.begin(), table.data.entries.end(),
                                   [&](const auto& e) { return e.used == u; });
   REQUIRE_MESSAGE(entry != table.data.entries.end(), "the profile has no entry for the plan's used counts");
@@ -116,11 +135,90 @@ std::shared_ptr<const cp::Mission> loadFile(const std::filesystem::path& file) {
   return loaded.mission;
 }
 
+// Carrier-visit routing floor (cp/model/visit_bounds.hpp): exact values where the best route is
+// known; for the plan's own used counts never above the horizon of plans that do not come from
+// it, and strictly stronger than the time floors alone on some.
+std::shared_ptr<const cp::Mission> loadText(const std::string& xml) {
+  cp::LoadOptions load;
+  load.catalog = orgmodel::Catalog::fromEnvironment();
+  auto loaded = cp::loadMissionText(xml, "visits.xml", load);
+  INFO(loaded.diagnostics.format());
+  REQUIRE(loaded.mission);
+  return loaded.mission;
+}
+
+std::shared_ptr<const cp::ModelInstance> instanceOf(const std::shared_ptr<const cp::Mission>& mission) {
+  search::PlannerOptions options;
+  auto built = cp::buildModelInstance(mission, options.model);
+  REQUIRE(built.instance);
+  return built.instance;
+}
+
+/// Pool per type of the instance, by type name.
+std::vector<int> poolOf(const cp::ModelInstance& in, const std::vector<std::pair<std::string, int>>& counts) {
+  std::vector<int> pool(static_cast<std::size_t>(in.typeCount()), 0);
+  for (const auto& [name, n] : counts)
+    for (int t = 0; t < in.typeCount(); ++t)
+      if (in.types[static_cast<std::size_t>(t)].name == name) pool[static_cast<std::size_t>(t)] = n;
+  return pool;
+}
+
+/// One CoyoteIII (0.2 m/s) and two payloads at the depot; a payload is asked at A (1 km east) on
+/// [t2, t3] and at B (1 km west) on [t4, t5], t1 < t2 < ... < t5. One carrier: depot -> A -> B, B
+/// reached at 5000 + 10000 s, then t5 >= t4 + 1 s: H >= 15001 s (B first is later: A at 15000 s,
+/// three 1 s gaps after t2). Two carriers: A at 5000 s, then t3, t4, t5: H >= 5003 s.
+std::string twoSitesInTurn(int coyotes) {
+  std::string xml = test::tinyMissionHead("two-sites-in-turn", 0, coyotes, 2);
+  xml += R"(  <constants>
+    <location><id>depot</id><x>0</x><y>0</y><z>0</z></location>
+    <location><id>A</id><x>1000</x><y>0</y><z>0</z></location>
+    <location><id>B</id><x>-1000</x><y>0</y><z>0</z></location>
+  </constants>
+  <requirements>
+)";
+  const std::string schema = "http://www.rock-robotics.org/2014/01/om-schema#";
+  xml += fmt::format(R"(    <requirement id="0"><spatial-requirement><location><id>depot</id></location></spatial-requirement>
+      <temporal-requirement><from>t0</from><to>t1</to></temporal-requirement><resource-requirement>
+      <resource><model>{0}CoyoteIII</model><minCardinality>{1}</minCardinality></resource>
+      <resource><model>{0}Payload</model><minCardinality>2</minCardinality></resource></resource-requirement></requirement>
+)", schema, coyotes);
+  for (const auto& [id, site, from, to] : {std::tuple{1, "A", "t2", "t3"}, std::tuple{2, "B", "t4", "t5"}})
+    xml += fmt::format(R"(    <requirement id="{}"><spatial-requirement><location><id>{}</id></location></spatial-requirement>
+      <temporal-requirement><from>{}</from><to>{}</to></temporal-requirement><resource-requirement>
+      <resource><model>{}Payload</model><minCardinality>1</minCardinality></resource></resource-requirement></requirement>
+)", id, site, from, to, schema);
+  xml += "  </requirements>\n  <constraints><temporal-constraints>\n";
+  for (int k = 1; k < 5; ++k) xml += fmt::format("    <lessThan lval=\"t{}\" rval=\"t{}\"/>\n", k, k + 1);
+  xml += "  </temporal-constraints></constraints>\n</mission>\n";
+  return xml;
+}
+
+struct Tally {
+  int plans = 0;     // plans checked
+  int stronger = 0;  // where the routing floor beats the time floors
+};
+
+/// The routing floor for the plan's used counts is at most its horizon (as the verifier scores it).
+void checkFloorHolds(const cp::ModelInstance& in, const cp::Mission& mission, const cp::Plan& plan, Tally& tally) {
+  const auto report = cp::verifyPlan(mission, plan, plan.options);
+  REQUIRE(report.valid());
+  if (!followsLayers(in, plan)) return;
+  const auto pool = usedCounts(in, plan);
+  const long long routed = cp::poolHorizonFloor(in, pool, true);
+  const long long plain = cp::poolHorizonFloor(in, pool, false);
+  INFO("horizon ", report.score.horizonSeconds, ", routing floor ", routed, ", time floors ", plain);
+  CHECK(routed >= plain);
+  CHECK(report.score.horizonSeconds + 1e-6 >= static_cast<double>(routed));
+  ++tally.plans;
+  tally.stronger += routed > plain;
+}
+
 }  // namespace
 
 TEST_SUITE("cp/model") {
 TEST_CASE("fleet bounds: hold on the enumerated optimal plans of tiny missions, root bound below the optimum") {
   Checked c;
+  Tally tally;
   int optima = 0;
   for (std::uint32_t seed = 1; seed <= 30; ++seed) {
     const test::TinyMission tiny = test::generateTinyMission(seed);
@@ -140,18 +238,22 @@ TEST_CASE("fleet bounds: hold on the enumerated optimal plans of tiny missions, 
     const auto reference = enumerator.run();
     if (reference.best) {
       checkFleetBoundsHold(*built.instance, *loaded.mission, *reference.best, c);
+      checkFloorHolds(*built.instance, *loaded.mission, *reference.best, tally);
       CHECK(solved.stats.rootBound <= *reference.optimum + 1e-4);
       ++optima;
     }
     if (solved.best) checkFleetBoundsHold(*built.instance, *loaded.mission, *solved.best, c);
   }
-  MESSAGE(optima, " enumerated optima; ", c.facts, " shared-travel facts and ", c.entries, " profile entries checked");
+  MESSAGE(optima, " enumerated optima; ", c.facts, " shared-travel facts and ", c.entries, " profile entries checked; ",
+          tally.plans, " routing floors, ", tally.stronger, " above the time floors");
+  CHECK(tally.plans >= 20);
   CHECK(optima >= 20);
   CHECK(c.entries >= 40);
 }
 
 TEST_CASE("fleet bounds: hold on the bundled tiny missions' plans") {
   Checked c;
+  Tally tally;
   for (const auto& f : std::filesystem::directory_iterator(test::kMissionsDir / "tiny")) {
     if (f.path().extension() != ".xml") continue;
     INFO(f.path().string());
@@ -163,28 +265,21 @@ TEST_CASE("fleet bounds: hold on the bundled tiny missions' plans") {
     const auto solved = search::solve(mission, options);
     if (!solved.best) continue;
     checkFleetBoundsHold(*built.instance, *mission, *solved.best, c);
+    checkFloorHolds(*built.instance, *mission, *solved.best, tally);
     CHECK(solved.stats.rootBound <= solved.best->cost.cost + 2e-4);
   }
   CHECK(c.entries >= 5);
+  CHECK(tally.plans >= 5);
 }
 
 TEST_CASE("fleet bounds: generated missions: hold on the witness plans and beat the old root bound") {
-  auto model = orgmodel::loadOrganizationModel(std::string(cp::kDefaultOrganizationModel), orgmodel::Catalog::fromEnvironment());
-  REQUIRE(model.model);
   Checked c;
   int stronger = 0, proved = 0;
   for (auto [n, p, l, r] : {std::tuple{2, 4, 3, 4}, std::tuple{3, 8, 4, 8}})
     for (std::uint32_t seed = 1; seed <= 4; ++seed) {
-      cp::GeneratorOptions g;
-      g.mobile = n;
-      g.payloads = p;
-      g.sites = l;
-      g.requirements = r;
-      g.seed = seed;
-      const auto generated = cp::generateMission(g, model.model);
-      REQUIRE(generated.generated);
-      const auto& mission = generated.generated->mission;
-      const auto& witness = generated.generated->witness;
+      const auto made = generated(n, p, l, r, seed);
+      const auto& mission = made.mission;
+      const auto& witness = made.witness;
       INFO("size ", n, ",", p, ",", l, ",", r, " seed ", seed);
       double root[2] = {0, 0};
       for (bool fleet : {true, false}) {
@@ -239,5 +334,65 @@ TEST_CASE("fleet bounds: hold on the corpus' solved plans") {
   }
   MESSAGE(plans, " corpus plans; ", c.facts, " shared-travel facts and ", c.entries, " profile entries checked");
   CHECK(plans >= 15);
+}
+TEST_CASE("visit routing: one carrier visits two sites in turn, two carriers in parallel (exact floors)") {
+  const auto one = loadText(twoSitesInTurn(1));
+  const auto in1 = instanceOf(one);
+  const auto index = [&](const std::string& n) {
+    return static_cast<int>(std::find(in1->locations.begin(), in1->locations.end(), n) - in1->locations.begin());
+  };
+  int coyote = -1;
+  for (int t = 0; t < in1->typeCount(); ++t)
+    if (in1->types[static_cast<std::size_t>(t)].name == "CoyoteIII") coyote = t;
+  REQUIRE(coyote >= 0);
+  const long long dA = in1->travelSeconds(coyote, index("depot"), index("A"));
+  const long long dB = in1->travelSeconds(coyote, index("depot"), index("B"));
+  const long long AB = in1->travelSeconds(coyote, index("A"), index("B"));
+  // A needs a payload by t2 (three 1 s gaps to t5), B by t4 (one gap).
+  const long long inTurn = std::min(dA + AB + 1, dB + AB + 3);
+  const long long parallel = std::max(dA + 3, dB + 1);
+  CHECK(inTurn > parallel);
+  // Two payloads: nothing else makes one agent serve both sites, only the routing sees it.
+  const auto pool = poolOf(*in1, {{"CoyoteIII", 1}, {"Payload", 2}});
+  CHECK(cp::poolHorizonFloor(*in1, pool, true) == inTurn);
+  CHECK(cp::poolHorizonFloor(*in1, pool, false) < parallel + 10);
+  // One payload serves both: shared travel already says so; the routing floor is never lower.
+  const auto lone = poolOf(*in1, {{"CoyoteIII", 1}, {"Payload", 1}});
+  CHECK(cp::poolHorizonFloor(*in1, lone, true) >= std::max(inTurn, cp::poolHorizonFloor(*in1, lone, false)));
+  // No carrier: nobody can deliver, so no plan fits the horizon cap.
+  CHECK(cp::poolHorizonFloor(*in1, poolOf(*in1, {{"Payload", 2}}), true) == in1->horizonMax + 1);
+  const auto two = loadText(twoSitesInTurn(2));
+  const auto in2 = instanceOf(two);
+  const auto both = poolOf(*in2, {{"CoyoteIII", 2}, {"Payload", 2}});
+  CHECK(cp::poolHorizonFloor(*in2, both, true) == cp::poolHorizonFloor(*in2, both, false));
+  CHECK(cp::poolHorizonFloor(*in2, both, true) < parallel + 10);
+  CHECK(cp::poolHorizonFloor(*in2, poolOf(*in2, {{"CoyoteIII", 1}, {"Payload", 2}}), true) == inTurn);
+  // The solver's plan of the one-carrier mission respects it, and so does its root bound: at
+  // least one payload (one can serve both sites in turn) and the carrier, 75 W, over inTurn.
+  search::PlannerOptions options;
+  options.search.strategy = search::Strategy::Bab;
+  options.search.timeLimitSeconds = 10;
+  const auto solved = search::solve(one, options);
+  REQUIRE(solved.best);
+  const auto report = cp::verifyPlan(*one, *solved.best, solved.best->options);
+  REQUIRE(report.valid());
+  CHECK(report.score.horizonSeconds >= static_cast<double>(inTurn) - 1e-6);
+  const double eBound = (solved.stats.rootBound - options.model.semantics.beta - options.model.semantics.epsilon) *
+                        in1->eMaxKwh;
+  CHECK(eBound >= 75.0 * static_cast<double>(inTurn) / 3.6e6 * (1 - 1e-4));
+  CHECK(eBound <= report.score.energyKwh + 1e-6);
+}
+
+TEST_CASE("visit routing: below the horizon of the generated witness plans") {
+  Tally tally;
+  for (auto [n, p, l, r] : {std::tuple{2, 4, 3, 4}, std::tuple{3, 8, 4, 8}, std::tuple{4, 16, 6, 16}})
+    for (std::uint32_t seed = 1; seed <= 5; ++seed) {
+      const auto made = generated(n, p, l, r, seed);
+      INFO("size ", n, ",", p, ",", l, ",", r, " seed ", seed);
+      checkFloorHolds(*instanceOf(made.mission), *made.mission, made.witness, tally);
+    }
+  MESSAGE(tally.plans, " plans checked, routing floor stronger on ", tally.stronger);
+  CHECK(tally.plans == 15);
+  CHECK(tally.stronger >= 1);
 }
 }
