@@ -2,6 +2,8 @@
 // Per-leg transport capacity (see the header for the rule and the pruning).
 #include "propagators/transport_capacity.hpp"
 
+#include <algorithm>
+
 #include "propagators/argument_error.hpp"
 
 namespace redplan::propagators {
@@ -62,57 +64,86 @@ std::size_t TransportCapacity::dispose(Space& home) {
 ExecStatus TransportCapacity::propagate(Space& home, const ModEventDelta&) {
   // Per leg and dimension, with net_a = demand - capacity: sum over agents on the leg of net_a <= 0.
   // lb = committed positive net (agents fixed on the leg) + every negative net that may still join.
-  // The prunings below leave this leg's lb valid (a removed demand was not counted, a forced
-  // carrier was counted already), so a sweep goes on after a change and sweeps repeat until none:
-  // the same fixpoint as restarting the sweep after each change, which made one propagation
-  // quadratic in the changes (generated (12,128,16,128) LNS neighbourhoods: 9 s in one node).
+  // One pass sums lb for every leg from each agent's possible legs (the pairs of its from and to
+  // domains), so its cost follows the domains, not agents x locations^2 (800 immobile agents over
+  // 41 locations: each pass scanned 1.4e6 pairs per gap however many positions were fixed). The
+  // prunings then use those sums; pruning only raises the lb of other legs, so a pruned bound is
+  // still valid (sound, only weaker than a fresh one), and passes repeat until none changes a
+  // domain: the same fixpoint as recomputing after each change (all rules are monotone).
   const TransportData& data = *data_;
   const int n = from_.size();
   const int nl = data.locations;
+  const std::size_t legs = static_cast<std::size_t>(nl) * static_cast<std::size_t>(nl);
+  const std::size_t dims = data.demand.size();
+  std::vector<long long> lb(dims * legs);
+  std::vector<char> demandPossible(dims * legs);
+  std::vector<int> fromValues, toValues;
+  auto values = [](IntView x, std::vector<int>& out) {
+    out.clear();
+    for (Int::ViewValues<IntView> v(x); v(); ++v) out.push_back(v.val());
+  };
+  // f(net, l, l2, index of (dimension, leg)) for every possible leg of agent a and every dimension
+  // in which a has a non-zero net.
+  auto forEachLeg = [&](int a, auto&& f) {
+    values(from_[a], fromValues);
+    values(to_[a], toValues);
+    for (std::size_t d = 0; d < dims; ++d) {
+      const long long net = data.demand[d][static_cast<std::size_t>(a)] - data.capacity[d][static_cast<std::size_t>(a)];
+      if (net == 0) continue;
+      for (int l : fromValues)
+        for (int l2 : toValues)
+          if (l != l2) f(net, l, l2, d * legs + static_cast<std::size_t>(l * nl + l2));
+    }
+  };
   bool changed = true;
   while (changed) {
     changed = false;
-    for (int l = 0; l < nl; ++l) {
-      for (int l2 = 0; l2 < nl; ++l2) {
-        if (l == l2) continue;
-        for (std::size_t d = 0; d < data.demand.size(); ++d) {
-          const auto& dem = data.demand[d];
-          const auto& cap = data.capacity[d];
-          long long lb = 0;
-          bool demandPossible = false;
-          for (int a = 0; a < n; ++a) {
-            if (!(from_[a].in(l) && to_[a].in(l2))) continue;
-            const long long net = dem[static_cast<std::size_t>(a)] - cap[static_cast<std::size_t>(a)];
-            const bool sure = from_[a].assigned() && to_[a].assigned();
-            if (net < 0) lb += net;
-            else if (net > 0) {
-              demandPossible = true;
-              if (sure) lb += net;
-            }
-          }
-          if (!demandPossible) continue;
-          if (lb > 0) return ES_FAILED;
-          for (int a = 0; a < n; ++a) {
-            if (!(from_[a].in(l) && to_[a].in(l2))) continue;
-            if (from_[a].assigned() && to_[a].assigned()) continue;
-            const long long net = dem[static_cast<std::size_t>(a)] - cap[static_cast<std::size_t>(a)];
-            if (net > 0 && lb + net > 0) {
-              // Does not fit: keep it off the leg where a single removal says so.
-              if (from_[a].assigned()) {
-                GECODE_ME_CHECK(to_[a].nq(home, l2));
-                changed = true;
-              } else if (to_[a].assigned()) {
-                GECODE_ME_CHECK(from_[a].nq(home, l));
-                changed = true;
-              }
-            } else if (net < 0 && lb - net > 0) {
-              // Without this carrier the committed demand cannot be carried.
-              GECODE_ME_CHECK(from_[a].eq(home, l));
-              GECODE_ME_CHECK(to_[a].eq(home, l2));
-              changed = true;
-            }
-          }
+    std::fill(lb.begin(), lb.end(), 0);
+    std::fill(demandPossible.begin(), demandPossible.end(), 0);
+    for (int a = 0; a < n; ++a) {
+      const bool sure = from_[a].assigned() && to_[a].assigned();
+      forEachLeg(a, [&](long long net, int, int, std::size_t i) {
+        if (net < 0) lb[i] += net;
+        else {
+          demandPossible[i] = 1;
+          if (sure) lb[i] += net;
         }
+      });
+    }
+    for (std::size_t i = 0; i < lb.size(); ++i)
+      if (demandPossible[i] && lb[i] > 0) return ES_FAILED;
+    for (int a = 0; a < n; ++a) {
+      if (from_[a].assigned() && to_[a].assigned()) continue;
+      // Decisions for this agent, applied once its domains are no longer iterated.
+      std::vector<int> dropTo, dropFrom;
+      int forceFrom = -1, forceTo = -1;
+      bool twoForced = false;
+      forEachLeg(a, [&](long long net, int l, int l2, std::size_t i) {
+        if (!demandPossible[i]) return;
+        if (net > 0 && lb[i] + net > 0) {
+          // Does not fit: keep it off the leg where a single removal says so.
+          if (from_[a].assigned()) dropTo.push_back(l2);
+          else if (to_[a].assigned()) dropFrom.push_back(l);
+        } else if (net < 0 && lb[i] - net > 0) {
+          // Without this carrier the committed demand cannot be carried.
+          if (forceFrom >= 0 && (forceFrom != l || forceTo != l2)) twoForced = true;
+          forceFrom = l;
+          forceTo = l2;
+        }
+      });
+      if (twoForced) return ES_FAILED;  // indispensable on two legs at once
+      for (int l2 : dropTo) {
+        GECODE_ME_CHECK(to_[a].nq(home, l2));
+        changed = true;
+      }
+      for (int l : dropFrom) {
+        GECODE_ME_CHECK(from_[a].nq(home, l));
+        changed = true;
+      }
+      if (forceFrom >= 0) {
+        GECODE_ME_CHECK(from_[a].eq(home, forceFrom));
+        GECODE_ME_CHECK(to_[a].eq(home, forceTo));
+        changed = true;
       }
     }
   }
