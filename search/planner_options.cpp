@@ -222,7 +222,7 @@ std::vector<OptionSpec> buildTable() {
                      REDPLAN_REF(search.constructiveFails), 1, 1e9));
   t.push_back(boolOpt({"search.relaxation-proof", "",
                        "where the search ends under a leg restriction, search the carry-free relaxation for a "
-                       "cheaper plan; if it has none, the answer is exact (optimal or infeasible)", ""},
+                       "cheaper plan (within max(2 s, the search's time) and the limits left); if it has none, the answer is exact (optimal or infeasible)", ""},
                       REDPLAN_REF(search.relaxationProof)));
   t.push_back(choiceOpt({"search.branching", "branching",
                          "branchers: staged (compositions, agents, routes layer by layer), model-default, or "

@@ -62,6 +62,11 @@ RelaxationProof proveByRelaxation(const std::vector<std::shared_ptr<const cp::Mo
     }
     if (so.nodeLimit > 0) so.nodeLimit = std::max<std::int64_t>(1, so.nodeLimit - static_cast<std::int64_t>(out.stats.nodes));
     if (so.failLimit > 0) so.failLimit = std::max<std::int64_t>(1, so.failLimit - static_cast<std::int64_t>(out.stats.fails));
+    // First who delivers each carried agent (cp/model/mission_vars.cpp, postRelaxedDelivery; -1:
+    // it serves there not at all): the delivery windows then bound the times before they are
+    // branched, instead of failing only once they are all fixed.
+    if (root.vars.deliveryWho().size() > 0)
+      Gecode::branch(root, root.vars.deliveryWho(), Gecode::INT_VAR_NONE(), Gecode::INT_VAL_MAX());
     postMissionBranching(root, so, seed);
     if (costBelow) Gecode::rel(root, root.cost(), Gecode::IRT_LE, *costBelow);
     if (root.status() == Gecode::SS_FAILED) continue;  // no relaxed plan in this order

@@ -402,7 +402,10 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
     SearchOptions so = options.search;
     const double used = std::chrono::duration<double>(Clock::now() - runStart).count();
     if (so.timeLimitSeconds <= 0 || used < so.timeLimitSeconds) {
-      if (so.timeLimitSeconds > 0) so.timeLimitSeconds -= used;
+      // A budget in proportion to the search it completes (at least 2 s), so that a proof the
+      // relaxation cannot give quickly does not turn a fast answer into a run to the limit.
+      const double budget = std::max(2.0, used);
+      so.timeLimitSeconds = so.timeLimitSeconds > 0 ? std::min(so.timeLimitSeconds - used, budget) : budget;
       if (so.nodeLimit > 0) so.nodeLimit = std::max<std::int64_t>(1, so.nodeLimit - static_cast<std::int64_t>(total.nodes));
       if (so.failLimit > 0) so.failLimit = std::max<std::int64_t>(1, so.failLimit - static_cast<std::int64_t>(total.fails));
       std::optional<int> below;

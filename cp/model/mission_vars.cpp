@@ -82,6 +82,7 @@ void MissionVars::update(Space& home, MissionVars& other) {
   positions_.update(home, other.positions_);
   satisfied_.update(home, other.satisfied_);
   used_.update(home, other.used_);
+  deliveryWho_.update(home, other.deliveryWho_);
   reliability_.update(home, other.reliability_);
   safety_.update(home, other.safety_);
   energyTerm_.update(home, other.energyTerm_);
@@ -317,6 +318,7 @@ void MissionVars::postUsed(Home home) {
   }
   // Carry-free relaxation (relaxation.hpp): an agent that moves there on its own is carried in
   // the mission, by a carrier that then takes part.
+  if (std::none_of(in.types.begin(), in.types.end(), [](const ModelAgentType& t) { return t.relaxedCarried; })) return;
   BoolVarArgs carriers;
   for (int a = 0; a < in.agentCount(); ++a)
     if (in.isMobile(a) && !in.typeOf(a).relaxedCarried && in.typeOf(a).capacity > 0) carriers << used_[a];
@@ -330,8 +332,117 @@ void MissionVars::postUsed(Home home) {
     }
     for (int k = 0; k + 1 < in.layerCount(); ++k) rel(home, expr(home, position(a, k) != position(a, k + 1)) >> *anyCarrier);
   }
+  postRelaxedDelivery(home);
+  // The lemma "no cargo" that makes the relaxation's layered model exact puts every agent at its
+  // start or at requirement sites only (direct legs between the requirements it serves; a carrier
+  // kept taking part makes one leg to a site it delivered to): other locations need no search.
+  IntArgs sites;
+  std::vector<bool> site(static_cast<std::size_t>(in.locationCount()), false);
+  for (const auto& r : in.requirements) site[static_cast<std::size_t>(r.location)] = true;
+  for (const auto& a : in.agents) site[static_cast<std::size_t>(a.start)] = true;
+  for (int l = 0; l < in.locationCount(); ++l)
+    if (site[static_cast<std::size_t>(l)]) sites << l;
+  const IntSet allowed(sites);
+  for (int a = 0; a < in.agentCount(); ++a)
+    for (int k = 0; k < in.layerCount(); ++k) dom(home, position(a, k), allowed);
 }
 
+// Carry-free relaxation: deliveries. In a plan of the mission, an agent a that serves a
+// requirement r away from its start was brought to r's site by some carrier c, arriving at a time
+// x in [e, tau(r.from)] (e: a's release plus its fastest crossing; c's own crossing from its start
+// too). Then c takes part; c is not at two sites at once: two deliveries by c to different sites
+// are at least c's crossing apart (the fastest carrier's, here), and a requirement q that c serves
+// elsewhere holds c there on [tau(q.from), tau(q.to)], so x is a crossing before or after it.
+// `deliveryWho` (-1: no delivery) is branched by the relaxation proof; the times x are only
+// propagated, so a relaxed plan found may leave them open (it then refutes nothing it should
+// not: only an exhausted search proves; docs/design/model.md, "Proof by relaxation").
+void MissionVars::postRelaxedDelivery(Home home) {
+  const auto& in = *instance_;
+  std::vector<int> carriers;
+  for (int a = 0; a < in.agentCount(); ++a)
+    if (in.isMobile(a) && !in.typeOf(a).relaxedCarried && in.typeOf(a).capacity > 0) carriers.push_back(a);
+  if (carriers.empty()) return;
+  const int C = static_cast<int>(carriers.size());
+  const int hmax = std::max(0, in.horizonMax);
+  struct Delivery {
+    int location;
+    BoolVar active;
+    IntVar who, x;
+  };
+  std::vector<Delivery> deliveries;
+  IntVarArgs who;
+  for (int a = 0; a < in.agentCount(); ++a) {
+    if (!in.typeOf(a).relaxedCarried) continue;
+    const int start = in.agent(a).start;
+    for (int r = 0; r < in.requirementCount(); ++r) {
+      const auto& req = in.requirement(r);
+      if (req.start || req.location == start) continue;
+      BoolVar active = assigned(r, a);
+      if (active.zero()) continue;
+      Delivery d{req.location, active, IntVar(home, -1, C - 1), IntVar(home, 0, hmax)};
+      rel(home, d.who, IRT_GQ, 0, Reify(active, RM_EQV));
+      const long long earliest =
+          static_cast<long long>(in.agent(a).releaseSeconds) + in.travelSeconds(in.agent(a).type, start, req.location);
+      if (earliest > hmax) {
+        rel(home, active, IRT_EQ, 0);
+        continue;
+      }
+      rel(home, d.x, IRT_GQ, static_cast<int>(earliest), Reify(active, RM_IMP));
+      rel(home, d.x, IRT_LQ, layerTime(in.layerOf(req.from)), Reify(active, RM_IMP));
+      for (int ci = 0; ci < C; ++ci) {
+        const int c = carriers[static_cast<std::size_t>(ci)];
+        BoolVar byC = expr(home, d.who == ci);
+        rel(home, byC, BOT_IMP, used_[c], 1);
+        const int approach = in.travelSeconds(in.agent(c).type, in.agent(c).start, req.location);
+        if (approach > hmax) {
+          rel(home, byC, IRT_EQ, 0);
+          continue;
+        }
+        rel(home, d.x, IRT_GQ, approach, Reify(byC, RM_IMP));
+        // Requirements c serves elsewhere: x a crossing before their start or after their end.
+        for (int q = 0; q < in.requirementCount(); ++q) {
+          const auto& other = in.requirement(q);
+          if (other.location == req.location) continue;
+          BoolVar there = assigned(q, c);
+          if (there.zero()) continue;
+          const int go = in.travelSeconds(in.agent(c).type, req.location, other.location);
+          const int back = in.travelSeconds(in.agent(c).type, other.location, req.location);
+          if (go > hmax || back > hmax) {
+            rel(home, byC, BOT_AND, there, 0);
+            continue;
+          }
+          BoolVar both = expr(home, byC && there);
+          BoolVar before = expr(home, d.x + go <= layerTime(in.layerOf(other.from)));
+          BoolVar after = expr(home, d.x >= layerTime(in.layerOf(other.to)) + back);
+          rel(home, both >> (before || after));
+        }
+      }
+      who << d.who;
+      deliveries.push_back(d);
+    }
+  }
+  // Two deliveries by one carrier to different sites: a crossing apart.
+  std::vector<std::vector<int>> crossing(static_cast<std::size_t>(in.locationCount()),
+                                         std::vector<int>(static_cast<std::size_t>(in.locationCount()), hmax + 1));
+  for (int l = 0; l < in.locationCount(); ++l)
+    for (int m = 0; m < in.locationCount(); ++m)
+      for (int c : carriers)
+        crossing[static_cast<std::size_t>(l)][static_cast<std::size_t>(m)] =
+            std::min(crossing[static_cast<std::size_t>(l)][static_cast<std::size_t>(m)], in.travelSeconds(in.agent(c).type, l, m));
+  // (Quadratic in the deliveries: left out on large missions, which only weakens the bound.)
+  constexpr std::size_t kMaxPairwise = 200;
+  for (std::size_t i = 0; i < deliveries.size() && deliveries.size() <= kMaxPairwise; ++i)
+    for (std::size_t j = i + 1; j < deliveries.size(); ++j) {
+      const auto& u = deliveries[i];
+      const auto& v = deliveries[j];
+      if (u.location == v.location) continue;
+      const int uv = std::min(crossing[static_cast<std::size_t>(u.location)][static_cast<std::size_t>(v.location)], hmax + 1);
+      const int vu = std::min(crossing[static_cast<std::size_t>(v.location)][static_cast<std::size_t>(u.location)], hmax + 1);
+      BoolVar same = expr(home, u.active && v.active && (u.who == v.who));
+      rel(home, same >> ((u.x + uv <= v.x) || (v.x + vu <= u.x)));
+    }
+  deliveryWho_ = IntVarArray(home, who);
+}
 // Model constraints (semantics §2): paper readings per requirement, upstream readings under
 // templ-compat; access constraints count arrivals at the location.
 void MissionVars::postModelConstraints(Home home) {

@@ -85,6 +85,8 @@ class MissionVars {
   [[nodiscard]] const Gecode::BoolVarArray& satisfied() const { return satisfied_; }
   /// Agent takes part in the plan (serves a non-start requirement or moves).
   [[nodiscard]] const Gecode::BoolVarArray& used() const { return used_; }
+  /// Carry-free relaxation only (cp/model/relaxation.hpp): the carrier of each delivery, -1 none.
+  [[nodiscard]] const Gecode::IntVarArray& deliveryWho() const { return deliveryWho_; }
   /// SAF scaled by safetyResolution, and |alpha| * E/E_max scaled by costResolution: cost terms
   /// a host may constrain.
   [[nodiscard]] Gecode::IntVar safety() const { return safety_; }
@@ -120,6 +122,7 @@ class MissionVars {
   void postLegTiming(Gecode::Home home);
   void postOccupancy(Gecode::Home home);
   void postUsed(Gecode::Home home);
+  void postRelaxedDelivery(Gecode::Home home);
   void postTransportFlow(Gecode::Home home);  // cp/model/transport_flow_model.cpp
   void postModelConstraints(Gecode::Home home);
   void postSymmetryBreaking(Gecode::Home home);
@@ -138,6 +141,7 @@ class MissionVars {
   Gecode::IntVarArray positions_;
   Gecode::BoolVarArray satisfied_;
   Gecode::BoolVarArray used_;
+  Gecode::IntVarArray deliveryWho_;  ///< carry-free relaxation only: who delivers (postRelaxedDelivery)
   Gecode::IntVarArray reliability_;  // floor(R(A_r) * safetyResolution) per requirement
   Gecode::IntVar safety_;            // SAF scaled by safetyResolution
   Gecode::IntVar energyTerm_;        // |alpha| * E/E_max scaled by costResolution
