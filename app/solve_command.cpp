@@ -218,6 +218,10 @@ void printSummary(const search::SolveResult& r, const search::PlannerOptions& o,
             : r.stats.warmStartLevel == 1 ? "first incumbent with the hint's assignments and positions"
                                           : "first incumbent with the hint's assignments")
         << "\n";
+  if (r.stats.orders != 1 || r.stats.ordersMerged > 0)
+    out << fmt::format("timepoint orders: {} searched{}\n", r.stats.orders,
+                       r.stats.ordersMerged > 0 ? fmt::format(", {} more equivalent to these (model.merge-orders)", r.stats.ordersMerged)
+                                                : std::string());
   if (const auto& f = r.stats.flow; f.checks + f.lpChecks + f.suggestions > 0)
     out << fmt::format("flow: {} exact and {} LP checks failed {} nodes, {} brancher solves, {:.2f}s; "
                        "nogoods learnt {} used {}\n",
@@ -272,6 +276,7 @@ json summaryJson(const search::SolveResult& r, const search::PlannerOptions& o,
                  {"time_to_best", e.timeToBestSeconds < 0 ? json(nullptr) : json(e.timeToBestSeconds)},
                  {"elapsed", e.elapsedSeconds}, {"model_seconds", r.stats.modelSeconds}};
   j["e_max"] = {{"kwh", r.stats.eMaxKwh}, {"rule", r.stats.eMaxRule}};
+  j["orders"] = {{"searched", r.stats.orders}, {"merged", r.stats.ordersMerged}};
   if (r.stats.warmStartLevel >= 0) j["warm_start"] = {{"level", r.stats.warmStartLevel}, {"hint_kept", r.stats.warmStartKept}};
   const auto& f = r.stats.flow;
   j["flow"] = {{"checks", f.checks},           {"lp_checks", f.lpChecks},

@@ -296,6 +296,10 @@ std::vector<OptionSpec> buildTable() {
                       "search every timepoint order the temporal network allows when there are at most this many "
                       "(0: one order only, named as a restriction)", ""},
                      REDPLAN_REF(model.maxOrders), 0, 100000));
+  t.push_back(boolOpt({"model.merge-orders", "",
+                       "search one order per class of equivalent orders (images of each other under a swap of twin "
+                       "requirements; false: every order, for comparison)", ""},
+                      REDPLAN_REF(model.mergeOrders)));
   t.push_back(intOpt({"model.waypoints", "",
                       "free layers per gap between timepoints, for several legs per gap (-1: as many as the "
                       "lone-carrier lemma needs, else none)", ""},

@@ -179,6 +179,8 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
       copy->layerOrder = order.layerOrder(classOrder);
       instances.push_back(std::move(copy));
     }
+    result.stats.orders = static_cast<int>(admitted.size());
+    result.stats.ordersMerged = static_cast<int>(selected.merged);
     cp::OrderCoverage all;
     all.allExtensions = true;
     all.orders = admitted;

@@ -63,6 +63,8 @@ struct Stats {
   FlowStats flow;                   ///< the transport-flow check (zero when it is off)
   int waypoints = 0;                ///< waypoint layers per gap of the last model searched
   bool transitLegs = false;         ///< legs could span layers (model.transit-legs, cp::ModelInstance::transitLegs)
+  int orders = 1;                   ///< timepoint orders searched (one model each)
+  int ordersMerged = 0;             ///< admitted orders not searched: equivalent to a searched one (cp::selectOrders)
   /// Warm start (search/warm_start.hpp): -1 no hint; 0 the hint's neighbourhood gave no plan;
   /// 1 or 2 the level whose plan became the first incumbent.
   int warmStartLevel = -1;

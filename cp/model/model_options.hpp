@@ -41,6 +41,9 @@ struct ModelOptions {
   /// Search every timepoint order the network allows (one search per linear extension, sharing the
   /// incumbent) when there are at most this many; above, one order only (a named restriction).
   int maxOrders = 200;
+  /// Search one order per class of equivalent orders (images of each other under a symmetry of
+  /// twin requirements, cp/model/order_symmetry.hpp); false: every admitted order (for comparison).
+  bool mergeOrders = true;
   /// Waypoint layers per gap between timepoints (several legs per gap, cp/model/waypoints.hpp);
   /// -1: none, except where the lone-carrier lemma bounds the legs a better plan needs, and then as
   /// many as it asks for, up to maxWaypoints (docs/design/model.md, "Several legs per gap").

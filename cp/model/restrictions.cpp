@@ -8,9 +8,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 
 #include "cp/mission/mission.hpp"
 #include "cp/model/cost_bounds.hpp"
+#include "cp/model/order_symmetry.hpp"
 #include "cp/model/timepoint_order.hpp"
 
 namespace redplan::cp {
@@ -255,9 +257,15 @@ OrderSelection selectOrders(const ModelInstance& in, int maxOrders) {
   constexpr std::uint64_t kVisit = 100000;
   const auto cap = static_cast<std::size_t>(maxOrders);
   std::uint64_t visited = 0;
+  // Equivalent orders (an image of an order already kept under a twin symmetry) need no search.
+  const auto symmetries = in.options.mergeOrders ? twinSymmetries(in) : std::vector<InstanceSymmetry>{};
+  std::set<std::vector<int>> classes;
   out.complete = order.forEachExtension([&](const std::vector<int>& classOrder) {
     if (++visited > kVisit) return false;
-    if (occupancyAdmits(in, order.layerOrder(classOrder))) out.orders.push_back(classOrder);
+    const auto layers = order.layerOrder(classOrder);
+    if (!occupancyAdmits(in, layers)) return true;
+    if (!symmetries.empty() && !classes.insert(canonicalLayerOrder(layers, symmetries)).second) ++out.merged;
+    else out.orders.push_back(classOrder);
     return out.orders.size() <= cap;
   });
   return out;

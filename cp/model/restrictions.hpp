@@ -28,13 +28,16 @@ struct OrderCoverage {
 [[nodiscard]] bool occupancyAdmits(const ModelInstance& in, const std::vector<int>& layerOrder);
 
 /// The class orders of a network with several linear extensions that a search must cover: those
-/// occupancyAdmits, found among at most 100 000 extensions. `complete`: every extension was
-/// visited and at most `maxOrders` were admitted (then `orders` holds them, possibly none: no plan
-/// exists); otherwise one order only is searched and `timepoint-order` is named. Used by
-/// `search::solve` and by the MiniZinc export, so both cover the same orders.
+/// occupancyAdmits, found among at most 100 000 extensions, one per class of equivalent orders
+/// when in.options.mergeOrders (cp/model/order_symmetry.hpp: the others post the same model
+/// renamed). `complete`: every extension was visited and at most `maxOrders` classes were
+/// admitted (then `orders` holds one order of each, possibly none: no plan exists); otherwise one
+/// order only is searched and `timepoint-order` is named. Used by `search::solve` and by the
+/// MiniZinc export, so both cover the same orders.
 struct OrderSelection {
   bool complete = false;
   std::vector<std::vector<int>> orders;
+  std::size_t merged = 0;  ///< admitted orders not searched: images of one in `orders`
 };
 [[nodiscard]] OrderSelection selectOrders(const ModelInstance& in, int maxOrders);
 

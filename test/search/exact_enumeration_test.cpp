@@ -28,6 +28,7 @@
 #include "search/solve.hpp"
 #include "test_paths.hpp"
 #include "tiny_mission_generator.hpp"
+#include "twin_mission_generator.hpp"
 #include "test/violations.hpp"
 
 using namespace redplan;
@@ -152,6 +153,20 @@ TEST_CASE("exact enumeration: partially ordered tiny missions match the exhausti
   // family (several rovers on their own clocks, every order the occupancy admits). The rest are
   // one carrier whose leg bound exceeds model.max-waypoints (named legs-per-gap).
   CHECK(tally.exact >= 20);
+}
+
+TEST_CASE("exact enumeration: twin missions, searched one order per class of equivalent orders, match the exhaustive optimum") {
+  // model.merge-orders (default): the merged orders are images of searched ones (order_symmetry.hpp).
+  Tally tally;
+  for (std::uint32_t seed = 1; seed <= 10; ++seed) {
+    const auto twin = test::generateTwinMission(seed);
+    CAPTURE(seed);
+    INFO(twin.xml);
+    compare(twin.xml, fmt::format("twins-{}", seed), tally);
+  }
+  MESSAGE("10 twin missions: ", tally.exact, " matched exactly, ", tally.restricted, " optimal-under-restriction, ",
+          tally.limit, " stopped by a limit\n", tally.lines);
+  CHECK(tally.exact >= 8);
 }
 
 TEST_CASE("exact enumeration: ferry missions need several legs in one gap and match the exhaustive optimum") {
