@@ -6,9 +6,11 @@
 #include "cp/model/mission_vars.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <stdexcept>
 
+#include "cp/model/agent_classes.hpp"
 #include "cp/model/cost_bounds.hpp"
 #include "cp/model/fleet_bounds.hpp"
 #include "cp/model/position_value.hpp"
@@ -164,7 +166,7 @@ void MissionVars::postCompositions(Home home) {
     IntVarArgs extraMobile, extraImmobile;
     for (int t = 0; t < T; ++t) {
       IntVar extra = expr(home, count(r, t) - composition(r, t));
-      (in.types[static_cast<std::size_t>(t)].mobile ? extraMobile : extraImmobile) << extra;
+      (in.types[static_cast<std::size_t>(t)].psiMobile() ? extraMobile : extraImmobile) << extra;
     }
     if (extraMobile.size() > 0) linear(home, extraMobile, IRT_LQ, in.options.psiMobile);
     if (extraImmobile.size() > 0) linear(home, extraImmobile, IRT_LQ, in.options.psiImmobile);
@@ -247,6 +249,8 @@ void MissionVars::postLegTiming(Home home) {
     clocks.timing = std::move(timing);
     clocks.layers = in.layerCount();
     for (const auto& req : in.requirements) clocks.firstLayer.push_back(in.layerOf(req.from));
+    if (std::any_of(in.agents.begin(), in.agents.end(), [](const ModelAgent& a) { return a.releaseSeconds > 0; }))
+      for (const auto& a : in.agents) clocks.release.push_back(a.releaseSeconds);
     IntVarArgs taus;
     for (int k = 0; k < in.layerCount(); ++k) taus << layerTime(k);
     propagators::agentClocks(home, positions_, taus, assignment_, std::move(clocks));
@@ -310,6 +314,21 @@ void MissionVars::postUsed(Home home) {
     for (int k = 0; k + 1 < in.layerCount(); ++k) reasons << expr(home, position(a, k) != position(a, k + 1));
     if (reasons.size() == 0) rel(home, used_[a], IRT_EQ, 0);
     else rel(home, BOT_OR, reasons, used_[a]);
+  }
+  // Carry-free relaxation (relaxation.hpp): an agent that moves there on its own is carried in
+  // the mission, by a carrier that then takes part.
+  BoolVarArgs carriers;
+  for (int a = 0; a < in.agentCount(); ++a)
+    if (in.isMobile(a) && !in.typeOf(a).relaxedCarried && in.typeOf(a).capacity > 0) carriers << used_[a];
+  if (carriers.size() == 0) return;
+  std::optional<BoolVar> anyCarrier;
+  for (int a = 0; a < in.agentCount(); ++a) {
+    if (!in.typeOf(a).relaxedCarried) continue;
+    if (!anyCarrier) {
+      anyCarrier = BoolVar(home, 0, 1);
+      rel(home, BOT_OR, carriers, *anyCarrier);
+    }
+    for (int k = 0; k + 1 < in.layerCount(); ++k) rel(home, expr(home, position(a, k) != position(a, k + 1)) >> *anyCarrier);
   }
 }
 
@@ -385,8 +404,9 @@ void MissionVars::postModelConstraints(Home home) {
   }
 }
 
-// Symmetry: agents of one type with one start (and start group) are interchangeable; keep the lexicographically
-// largest (assignment column, then route) first. Valid because no constraint names an agent.
+// Symmetry: the agents of a class (one type, start and start group, cp/model/agent_classes.hpp) are
+// interchangeable; keep the lexicographically largest (assignment column, then route) first. Valid
+// because no constraint names an agent.
 void MissionVars::postSymmetryBreaking(Home home) {
   const auto& in = *instance_;
   auto signature = [&](int a) {
@@ -395,15 +415,12 @@ void MissionVars::postSymmetryBreaking(Home home) {
     for (int k = 1; k < in.layerCount(); ++k) s << position(a, k);
     return s;
   };
-  for (int a = 0; a < in.agentCount(); ++a) {
-    for (int b = a + 1; b < in.agentCount(); ++b) {
-      const auto& x = in.agent(a);
-      const auto& y = in.agent(b);
-      if (x.type != y.type || x.start != y.start || x.startGroup != y.startGroup) continue;  // docked ones differ
-      rel(home, signature(a), IRT_GQ, signature(b));
-      break;  // chain to the next interchangeable agent only
-    }
-  }
+  // Each member is chained to the next member of its class only, posted in agent order.
+  std::vector<int> next(static_cast<std::size_t>(in.agentCount()), -1);
+  for (const auto& c : agentClasses(in))
+    for (std::size_t i = 0; i + 1 < c.agents.size(); ++i) next[static_cast<std::size_t>(c.agents[i])] = c.agents[i + 1];
+  for (int a = 0; a < in.agentCount(); ++a)
+    if (const int b = next[static_cast<std::size_t>(a)]; b >= 0) rel(home, signature(a), IRT_GQ, signature(b));
 }
 
 // Reliability and SAF: reliability per requirement over its duration; SAF is the least over the
