@@ -4,10 +4,10 @@
 
 Paper mission: `redplan solve missions/paper/lunar-transterra.xml --time-limit T --seed 1 --json`
 for each T in PAPER_TIMES (default 60,600; psi_m = 0, the default), with model.fleet-bound on:
-status, best cost, proved bound, energy of the best plan. The proved *energy* bound is the root
-bound of the same model with the SAF weight set to 0 (`--weights 1,-100,0`, one node): then
-cost = E/E_max - 100 SAT and (bound + 100) * E_max bounds E alone (SAT = 1 without allow-partial);
-it is given with the fleet bounds on and off.
+status, best cost, proved bound, energy of the best plan; side by side the same run with the SAF
+weight set to 0 (`--weights 1,-100,0`): then cost = E/E_max - 100 SAT and (bound + 100) * E_max
+bounds E alone (SAT = 1 without allow-partial), the energy bound after T, and its plan's energy.
+The root energy bound (one node) is given with the fleet bounds on and off.
 
 Generated missions (`redplan generate`, sizes SIZES, seeds SEEDS): root bound with the fleet bounds
 on and off (one node of bab), and the cost, bound and gap after GEN_TIME seconds (default 10) with
@@ -16,6 +16,7 @@ each. Every final plan is re-checked with `redplan verify`.
 Usage: benchmarks/fleet_bound.py [BUILD_DIR]   environment: PAPER_TIMES=60,600 GEN_TIME=10
   SEEDS=1,2,3 SIZES="2,4,3,4 3,8,4,8 4,16,6,16 6,32,8,32" OUT=benchmarks/results/fleet-bound
 """
+import concurrent.futures
 import csv
 import json
 import os
@@ -67,15 +68,26 @@ def main():
         b, emax = out.get("bound"), out.get("e_max", {}).get("kwh")
         energy_bound[fleet] = None if b is None or emax is None else (b + 100.0) * emax
     for limit in paper_times:
-        print(f"fleet-bound: paper mission, {limit:g} s", file=sys.stderr)
-        plan = os.path.join(work, f"paper-{limit:g}.json")
-        out, verified = solve(redplan, PAPER, ["--time-limit", f"{limit:g}"], plan)
+        print(f"fleet-bound: paper mission, {limit:g} s (default weights and SAF weight 0, side by side)", file=sys.stderr)
+        # The two runs of one limit run side by side (two processes), the only overlap in the benchmark.
+        with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+            plan = os.path.join(work, f"paper-{limit:g}.json")
+            eplan = os.path.join(work, f"paper-energy-{limit:g}.json")
+            fut = pool.submit(solve, redplan, PAPER, ["--time-limit", f"{limit:g}"], plan)
+            efut = pool.submit(solve, redplan, PAPER, ["--time-limit", f"{limit:g}", "--weights", "1,-100,0"], eplan)
+            out, verified = fut.result()
+            eout, everified = efut.result()
         cost = out.get("plan", {}).get("cost", {}) if out.get("plan") else {}
+        ecost = eout.get("plan", {}).get("cost", {}) if eout.get("plan") else {}
+        eb, emax = eout.get("bound"), eout.get("e_max", {}).get("kwh")
         rows.append({"mission": PAPER, "seed": 1, "time_limit": limit, "fleet_bound": "true", "status": out.get("status"),
                      "cost": cost.get("cost"), "bound": out.get("bound"), "gap": out.get("gap"), "saf": cost.get("saf"),
                      "energy_kwh": cost.get("energy_kwh"), "energy_bound_kwh": energy_bound["true"],
                      "energy_bound_off_kwh": energy_bound["false"], "root_bound": root_bound(redplan, PAPER, "true"),
-                     "root_bound_off": root_bound(redplan, PAPER, "false"), "verified": verified})
+                     "root_bound_off": root_bound(redplan, PAPER, "false"), "verified": verified,
+                     "energy_run_status": eout.get("status"), "energy_run_kwh": ecost.get("energy_kwh"),
+                     "energy_run_bound_kwh": None if eb is None or emax is None else (eb + 100.0) * emax,
+                     "energy_run_verified": everified})
     for (n, p, l, r) in sizes:
         for seed in seeds:
             tag = f"{n}-{p}-{l}-{r}-s{seed}"
@@ -94,7 +106,9 @@ def main():
                              "fleet_bound": fleet, "status": out.get("status"), "cost": cost.get("cost"),
                              "bound": out.get("bound"), "gap": out.get("gap"), "saf": cost.get("saf"),
                              "energy_kwh": cost.get("energy_kwh"), "energy_bound_kwh": None, "energy_bound_off_kwh": None,
-                             "root_bound": roots[fleet], "root_bound_off": roots["false"], "verified": verified})
+                             "root_bound": roots[fleet], "root_bound_off": roots["false"], "verified": verified,
+                             "energy_run_status": None, "energy_run_kwh": None, "energy_run_bound_kwh": None,
+                             "energy_run_verified": None})
     fields = list(rows[0].keys())
     with open(out_base + ".csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=fields)
@@ -106,15 +120,22 @@ def main():
           "propagation (one bab node). Energy bound: (root bound + 100) x E_max of the same model with the SAF "
           "weight 0 (`--weights 1,-100,0`), a bound on E alone. Shared 2-core machine.", "",
           "## Paper mission", "",
-          "| limit | status | cost | bound | gap | SAF | E [kWh] | E bound [kWh] | E bound without fleet bounds [kWh] | E / E bound | verified |",
-          "|---|---|---|---|---|---|---|---|---|---|---|"]
+          "Each limit runs the default weights and the SAF-free weights (`--weights 1,-100,0`: cost = E/E_max - 100) "
+          "side by side. E bound after T: (bound + 100) x E_max of the SAF-free run (its proved bound on E). "
+          "E best: the least energy of the two runs' plans.", "",
+          "| limit | status | cost | bound | gap | SAF | E [kWh] | SAF-free run: E [kWh] | E bound after T [kWh] | root E bound [kWh] | root E bound without fleet bounds [kWh] | E best / E bound | verified |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for x in rows:
         if x["mission"] != PAPER:
             continue
-        ratio = x["energy_kwh"] / x["energy_bound_kwh"] if x["energy_kwh"] and x["energy_bound_kwh"] else None
+        energies = [e for e in (x["energy_kwh"], x["energy_run_kwh"]) if e]
+        best = min(energies) if energies else None
+        bound_e = x["energy_run_bound_kwh"] or x["energy_bound_kwh"]
+        ratio = best / bound_e if best and bound_e else None
         md.append(f"| {x['time_limit']:g} s | {x['status']} | {fmt(x['cost'])} | {fmt(x['bound'])} | "
                   f"{fmt(100 * x['gap'] if x['gap'] is not None else None, 3)} % | {fmt(x['saf'])} | {fmt(x['energy_kwh'], 2)} | "
-                  f"{fmt(x['energy_bound_kwh'], 2)} | {fmt(x['energy_bound_off_kwh'], 2)} | {fmt(ratio, 1)} | {x['verified']} |")
+                  f"{fmt(x['energy_run_kwh'], 2)} | {fmt(x['energy_run_bound_kwh'], 2)} | {fmt(x['energy_bound_kwh'], 2)} | "
+                  f"{fmt(x['energy_bound_off_kwh'], 2)} | {fmt(ratio, 1)} | {x['verified']} / {x['energy_run_verified']} |")
     md += ["", f"## Generated missions ({gen_time} s)", "",
            "| size (N,P,L,R) | seed | fleet bound | root bound | status | cost | bound | gap | SAF | verified |",
            "|---|---|---|---|---|---|---|---|---|---|"]

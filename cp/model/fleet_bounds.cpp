@@ -11,6 +11,7 @@
 #include "cp/model/cost_bounds.hpp"
 #include "cp/model/mission_vars.hpp"
 #include "cp/model/visit_bounds.hpp"
+#include "flow/min_cost_flow.hpp"
 #include "propagators/reliability_bound.hpp"
 
 namespace redplan::cp {
@@ -100,46 +101,64 @@ std::vector<SharedTravel> sharedTravel(const ModelInstance& in, const std::vecto
 }
 
 
-std::vector<LayerFact> occupancyTravel(const ModelInstance& in, const std::vector<int>& usedPool, long long& budget) {
-  const int R = in.requirementCount(), L = in.locationCount(), K = in.layerCount(), T = in.typeCount();
-  const auto closure = travelClosureSeconds(in);
-  const long long cap = static_cast<long long>(std::max(0, in.horizonMax)) + 1;
-  // Classes of types an agent of which may replace one another here: each type, all mobile
-  // types, all immobile types (a composition alternative between types counts in the class).
+namespace {
+
+/// Classes of types an agent of which may replace one another here: each type, all mobile
+/// types, all immobile types (a composition alternative between types counts in the class).
+std::vector<std::vector<int>> agentClasses(const ModelInstance& in) {
   std::vector<std::vector<int>> classes;
   std::vector<int> mobile, immobile;
-  for (int t = 0; t < T; ++t) {
+  for (int t = 0; t < in.typeCount(); ++t) {
     classes.push_back({t});
     (in.types[static_cast<std::size_t>(t)].mobile ? mobile : immobile).push_back(t);
   }
   if (mobile.size() > 1) classes.push_back(mobile);
   if (immobile.size() > 1) classes.push_back(immobile);
+  return classes;
+}
+
+long long classSize(const std::vector<int>& c, const std::vector<int>& cls) {
+  long long n = 0;
+  for (int t : cls) n += c[static_cast<std::size_t>(t)];
+  return n;
+}
+
+/// Per class and location: the agents that the non-start requirements active at layer k hold
+/// there (the least any of their fitting compositions has of the class).
+std::vector<std::vector<long long>> heldAt(const ModelInstance& in, int k, const std::vector<std::vector<int>>& classes,
+                                           const std::vector<std::vector<const std::vector<int>*>>& fit) {
+  std::vector<std::vector<long long>> occ(classes.size(), std::vector<long long>(static_cast<std::size_t>(in.locationCount()), 0));
+  for (int r = 0; r < in.requirementCount(); ++r) {
+    const auto& q = in.requirement(r);
+    if (q.start || !in.activeAt(r, k) || fit[static_cast<std::size_t>(r)].empty()) continue;
+    for (std::size_t s = 0; s < classes.size(); ++s) {
+      long long least = -1;
+      for (const auto* c : fit[static_cast<std::size_t>(r)]) {
+        const long long n = classSize(*c, classes[s]);
+        least = least < 0 ? n : std::min(least, n);
+      }
+      auto& o = occ[s][static_cast<std::size_t>(q.location)];
+      o = std::max(o, least);
+    }
+  }
+  return occ;
+}
+
+}  // namespace
+
+std::vector<LayerFact> occupancyTravel(const ModelInstance& in, const std::vector<int>& usedPool, long long& budget) {
+  const int R = in.requirementCount(), L = in.locationCount(), K = in.layerCount();
+  const auto closure = travelClosureSeconds(in);
+  const long long cap = static_cast<long long>(std::max(0, in.horizonMax)) + 1;
+  const auto classes = agentClasses(in);
   std::vector<std::vector<const std::vector<int>*>> fit;
   for (const auto& q : in.requirements) fit.push_back(fitting(q, usedPool));
-  auto size = [](const std::vector<int>& c, const std::vector<int>& cls) {
-    long long n = 0;
-    for (int t : cls) n += c[static_cast<std::size_t>(t)];
-    return n;
-  };
   std::vector<LayerFact> out;
   for (int k = 0; k < K && budget > 0; ++k) {
     // Per class and location: agents that requirements active at layer k hold there.
-    std::vector<std::vector<long long>> occ(classes.size(), std::vector<long long>(static_cast<std::size_t>(L), 0));
+    const auto occ = heldAt(in, k, classes, fit);
     bool anyone = false;
-    for (int r = 0; r < R; ++r) {
-      const auto& q = in.requirement(r);
-      if (q.start || !in.activeAt(r, k) || fit[static_cast<std::size_t>(r)].empty()) continue;
-      for (std::size_t s = 0; s < classes.size(); ++s) {
-        long long least = -1;
-        for (const auto* c : fit[static_cast<std::size_t>(r)]) {
-          const long long n = size(*c, classes[s]);
-          least = least < 0 ? n : std::min(least, n);
-        }
-        auto& o = occ[s][static_cast<std::size_t>(q.location)];
-        o = std::max(o, least);
-        anyone = anyone || least > 0;
-      }
-    }
+    for (const auto& o : occ) anyone = anyone || std::any_of(o.begin(), o.end(), [](long long n) { return n > 0; });
     if (!anyone) continue;
     for (int r2 = 0; r2 < R && budget > 0; ++r2) {
       const auto& q2 = in.requirement(r2);
@@ -163,7 +182,7 @@ std::vector<LayerFact> occupancyTravel(const ModelInstance& in, const std::vecto
             from.emplace_back(d, o);
           }
           // Agents r2 cannot take without one of them travelling from where it is held at k.
-          long long excess = size(*c2, cls) - (pool - held);
+          long long excess = classSize(*c2, cls) - (pool - held);
           if (excess <= 0) continue;
           std::sort(from.begin(), from.end());
           for (const auto& [d, o] : from) {  // the excess-th nearest held agent
@@ -178,6 +197,108 @@ std::vector<LayerFact> occupancyTravel(const ModelInstance& in, const std::vecto
         if (weight == 0) break;
       }
       if (weight > 0) out.push_back({k, in.layerOf(q2.from), static_cast<int>(std::min(weight, cap))});
+    }
+  }
+  return out;
+}
+
+std::vector<LayerFact> transportTravel(const ModelInstance& in, const std::vector<int>& usedPool, long long& budget,
+                                       std::map<std::vector<long long>, long long>* memo) {
+  const int L = in.locationCount(), K = in.layerCount();
+  const auto closure = travelClosureSeconds(in);
+  const auto classes = agentClasses(in);
+  std::vector<std::vector<const std::vector<int>*>> fit;
+  for (const auto& q : in.requirements) fit.push_back(fitting(q, usedPool));
+  // Supply changes only where a requirement ends, demand only where one starts: later supply
+  // layers and earlier demand layers give the same or stronger facts.
+  std::vector<char> ends(static_cast<std::size_t>(K), 0), starts(static_cast<std::size_t>(K), 0);
+  for (const auto& q : in.requirements)
+    if (!q.start) {
+      ends[static_cast<std::size_t>(in.layerOf(q.to))] = 1;
+      starts[static_cast<std::size_t>(in.layerOf(q.from))] = 1;
+    }
+  std::vector<std::vector<std::vector<long long>>> held;
+  for (int k = 0; k < K; ++k) held.push_back(heldAt(in, k, classes, fit));
+  std::vector<LayerFact> out;
+  for (std::size_t s = 0; s < classes.size(); ++s) {
+    const auto& cls = classes[s];
+    long long pool = 0;
+    for (int t : cls) pool += usedPool[static_cast<std::size_t>(t)];
+    std::vector<long long> dist(static_cast<std::size_t>(L * L), kUnreachableSeconds);
+    for (int t : cls)
+      for (std::size_t x = 0; x < dist.size(); ++x) dist[x] = std::min<long long>(dist[x], closure[static_cast<std::size_t>(t)][x]);
+    for (int k = 0; k < K && budget > 0; ++k) {
+      if (!ends[static_cast<std::size_t>(k)]) continue;
+      const auto& supply = held[static_cast<std::size_t>(k)][s];
+      long long free = pool;
+      for (long long n : supply) free -= n;
+      if (free < 0) continue;  // the pool cannot hold them: other bounds fail this vector
+      for (int k2 = k + 1; k2 < K && budget > 0; ++k2) {
+        if (!starts[static_cast<std::size_t>(k2)]) continue;
+        const auto& demand = held[static_cast<std::size_t>(k2)][s];
+        long long unmet = 0, total = 0;
+        for (int l = 0; l < L; ++l) {
+          unmet += std::max(0LL, demand[static_cast<std::size_t>(l)] - supply[static_cast<std::size_t>(l)]);
+          total += demand[static_cast<std::size_t>(l)];
+        }
+        if (unmet <= free || total > pool) continue;  // no travel needed (or no plan: other bounds)
+        std::vector<long long> key;
+        if (memo) {
+          key = {free};
+          key.insert(key.end(), supply.begin(), supply.end());
+          key.insert(key.end(), demand.begin(), demand.end());
+          key.insert(key.end(), cls.begin(), cls.end());
+          if (auto it = memo->find(key); it != memo->end()) {
+            if (it->second > 0) out.push_back({k, k2, static_cast<int>(it->second)});
+            continue;
+          }
+        }
+        // The least d such that held agents moving at most d (and the free ones, from anywhere)
+        // can meet the demand: every agent at a location at tau(k2) was somewhere at tau(k), and
+        // at least supply[l] of them were at l. A bottleneck transportation problem.
+        std::vector<long long> cands{0};
+        for (int l = 0; l < L; ++l)
+          for (int l2 = 0; l2 < L; ++l2)
+            if (supply[static_cast<std::size_t>(l)] > 0 && demand[static_cast<std::size_t>(l2)] > 0)
+              cands.push_back(dist[static_cast<std::size_t>(l * L + l2)]);
+        std::sort(cands.begin(), cands.end());
+        cands.erase(std::unique(cands.begin(), cands.end()), cands.end());
+        auto feasible = [&](long long d) {
+          budget -= static_cast<long long>(L) * L;
+          const int src = 2 * L + 1, sink = 2 * L + 2;  // supplies 0..L-1, free L, demands L+1..2L
+          flow::MinCostFlow f(2 * L + 3);
+          f.addArc(src, L, free, {});
+          for (int l = 0; l < L; ++l) {
+            if (supply[static_cast<std::size_t>(l)] > 0) f.addArc(src, l, supply[static_cast<std::size_t>(l)], {});
+            if (demand[static_cast<std::size_t>(l)] > 0) {
+              f.addArc(L + 1 + l, sink, demand[static_cast<std::size_t>(l)], {});
+              f.addArc(L, L + 1 + l, total, {});
+            }
+          }
+          for (int l = 0; l < L; ++l)
+            for (int l2 = 0; l2 < L; ++l2)
+              if (supply[static_cast<std::size_t>(l)] > 0 && demand[static_cast<std::size_t>(l2)] > 0 &&
+                  dist[static_cast<std::size_t>(l * L + l2)] <= d)
+                f.addArc(l, L + 1 + l2, total, {});
+          f.setSupply(src, total);
+          f.setSupply(sink, -total);
+          return f.run() == flow::FlowStatus::Optimal;
+        };
+        long long w = 0;
+        if (feasible(cands.back())) {
+          std::size_t lo = 0, hi = cands.size() - 1;  // cands[hi] feasible
+          while (lo < hi) {
+            const std::size_t mid = (lo + hi) / 2;
+            if (feasible(cands[mid]))
+              hi = mid;
+            else
+              lo = mid + 1;
+          }
+          w = std::min<long long>(cands[hi], static_cast<long long>(std::max(0, in.horizonMax)) + 1);
+        }
+        if (memo) memo->emplace(std::move(key), w);
+        if (w > 0) out.push_back({k, k2, static_cast<int>(w)});
+      }
     }
   }
   return out;
@@ -250,7 +371,9 @@ long long poolHorizonFloor(const ModelInstance& in, const std::vector<int>& pool
     fit.push_back(fitting(q, q.start ? in.agentsPerType() : pool));
     if (!q.start && fit.back().empty()) return static_cast<long long>(in.horizonMax) + 1;
   }
-  const auto floors = timeFloors(in, sharedTravel(in, pool, budget), occupancyTravel(in, pool, budget));
+  auto layerFacts = occupancyTravel(in, pool, budget);
+  for (const auto& f : transportTravel(in, pool, budget)) layerFacts.push_back(f);
+  const auto floors = timeFloors(in, sharedTravel(in, pool, budget), layerFacts);
   if (!floors.feasible) return static_cast<long long>(in.horizonMax) + 1;
   if (!visits) return floors.earliest.back();
   return routedHorizon(in, pool, fit, floors, travelClosureSeconds(in), routeBudget, nullptr);
@@ -284,7 +407,7 @@ FleetProfileTable fleetProfileTable(const ModelInstance& in, int maxEntries) {
   const double hMax = std::max(0, in.horizonMax);
   long long budget = 20'000'000;  // composition-pair checks over all vectors (about a second at most)
   long long routeBudget = 400'000'000;  // routing steps over all vectors (about a second at most)
-  std::map<std::vector<long long>, long long> routeMemo;
+  std::map<std::vector<long long>, long long> routeMemo, transportMemo;
   const auto closure = travelClosureSeconds(in);
   std::vector<int> u(table.types.size(), 0);
   for (long long v = 0; v < vectors; ++v) {
@@ -338,7 +461,9 @@ FleetProfileTable fleetProfileTable(const ModelInstance& in, int maxEntries) {
       }
     }
     if (!possible) continue;
-    const auto floors = timeFloors(in, sharedTravel(in, pool, budget), occupancyTravel(in, pool, budget));
+    auto layerFacts = occupancyTravel(in, pool, budget);
+    for (const auto& f : transportTravel(in, pool, budget, &transportMemo)) layerFacts.push_back(f);
+    const auto floors = timeFloors(in, sharedTravel(in, pool, budget), layerFacts);
     if (!floors.feasible) continue;
     // The used mobile agents make every carrier visit (cp/model/visit_bounds.hpp).
     const long long horizon = routedHorizon(in, pool, fit, floors, closure, routeBudget, &routeMemo);

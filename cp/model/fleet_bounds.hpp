@@ -23,6 +23,7 @@
 
 #include <gecode/int.hh>
 
+#include <map>
 #include <vector>
 
 #include "cp/model/model_instance.hpp"
@@ -61,6 +62,16 @@ struct LayerFact {
 /// `usedPool[t]` agents of type t serve non-start requirements (start requirements hold nothing).
 [[nodiscard]] std::vector<LayerFact> occupancyTravel(const ModelInstance& in, const std::vector<int>& usedPool,
                                                      long long& budget);
+
+/// Transport travel: between a layer k where requirements end and a later layer k2 where some
+/// start, per class, the agents held at k (at least heldAt per location; the rest of the pool
+/// anywhere) must meet the demand at k2; tau(k2) - tau(k) >= the least d such that a transport
+/// moving no agent farther than d (travel closure) meets it (a bottleneck transportation
+/// problem, decided by flow::MinCostFlow per candidate d). Joint over all locations, where
+/// occupancy travel looks at one requirement at a time. `memo`: results by (class, supply, demand).
+[[nodiscard]] std::vector<LayerFact> transportTravel(const ModelInstance& in, const std::vector<int>& usedPool,
+                                                     long long& budget,
+                                                     std::map<std::vector<long long>, long long>* memo = nullptr);
 
 /// Earliest layer times and least requirement durations implied by the time constraints, the
 /// requirement start bounds, `facts` and `layerFacts` (longest paths over the layers).

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -21,6 +22,7 @@
 
 #include "cp/generator/generator.hpp"
 #include "cp/mission/mission_reader.hpp"
+#include "cp/model/cost_bounds.hpp"
 #include "cp/model/fleet_bounds.hpp"
 #include "cp/model/model_instance.hpp"
 #include "cp/plan/verifier.hpp"
@@ -194,8 +196,9 @@ std::string twoSitesInTurn(int coyotes) {
 }
 
 struct Tally {
-  int plans = 0;     // plans checked
-  int stronger = 0;  // where the routing floor beats the time floors
+  int plans = 0;           // plans checked
+  int stronger = 0;        // where the routing floor beats the time floors
+  int transportFacts = 0;  // transport-travel facts checked on plan times
 };
 
 /// The routing floor for the plan's used counts is at most its horizon (as the verifier scores it).
@@ -211,6 +214,21 @@ void checkFloorHolds(const cp::ModelInstance& in, const cp::Mission& mission, co
   CHECK(report.score.horizonSeconds + 1e-6 >= static_cast<double>(routed));
   ++tally.plans;
   tally.stronger += routed > plain;
+  // Every transport-travel fact of the plan's own used counts holds on its times.
+  long long budget = 1'000'000'000;
+  auto timeOfLayer = [&](int k) -> std::optional<double> {
+    const int tp = in.layerOrder[static_cast<std::size_t>(k)];
+    if (tp >= in.missionTimepointCount()) return std::nullopt;  // a waypoint layer: not in the plan
+    return plan.timeOf(in.timepoints[static_cast<std::size_t>(tp)]);
+  };
+  for (const auto& f : cp::transportTravel(in, pool, budget)) {
+    const auto t1 = timeOfLayer(f.from);
+    const auto t2 = timeOfLayer(f.to);
+    if (!t1 || !t2) continue;
+    INFO("transport travel from layer ", f.from, " to ", f.to, ": ", f.seconds, " s");
+    CHECK(*t2 - *t1 + 1e-6 >= f.seconds);
+    ++tally.transportFacts;
+  }
 }
 
 }  // namespace
@@ -245,7 +263,8 @@ TEST_CASE("fleet bounds: hold on the enumerated optimal plans of tiny missions, 
     if (solved.best) checkFleetBoundsHold(*built.instance, *loaded.mission, *solved.best, c);
   }
   MESSAGE(optima, " enumerated optima; ", c.facts, " shared-travel facts and ", c.entries, " profile entries checked; ",
-          tally.plans, " routing floors, ", tally.stronger, " above the time floors");
+          tally.plans, " routing floors, ", tally.stronger, " above the time floors, ", tally.transportFacts,
+          " transport-travel facts");
   CHECK(tally.plans >= 20);
   CHECK(optima >= 20);
   CHECK(c.entries >= 40);
@@ -383,6 +402,69 @@ TEST_CASE("visit routing: one carrier visits two sites in turn, two carriers in 
   CHECK(eBound <= report.score.energyKwh + 1e-6);
 }
 
+TEST_CASE("transport travel: payloads held at two sites must both reach two others (exact bottleneck)") {
+  // Payloads held at A and B on [t2, t3] are asked at C and D on [t4, t5]; B is far from both.
+  // One at a time (occupancy travel) the nearest held payload (A's) serves each; jointly one of
+  // them comes from B.
+  const std::string schema = "http://www.rock-robotics.org/2014/01/om-schema#";
+  std::string xml = test::tinyMissionHead("transport-bottleneck", 2, 0, 2);
+  xml += R"(  <constants>
+    <location><id>depot</id><x>0</x><y>0</y><z>0</z></location>
+    <location><id>A</id><x>0</x><y>500</y><z>0</z></location>
+    <location><id>B</id><x>10000</x><y>0</y><z>0</z></location>
+    <location><id>C</id><x>0</x><y>1000</y><z>0</z></location>
+    <location><id>D</id><x>0</x><y>-1000</y><z>0</z></location>
+  </constants>
+  <requirements>
+)";
+  xml += fmt::format(R"(    <requirement id="0"><spatial-requirement><location><id>depot</id></location></spatial-requirement>
+      <temporal-requirement><from>t0</from><to>t1</to></temporal-requirement><resource-requirement>
+      <resource><model>{0}SherpaTT</model><minCardinality>2</minCardinality></resource>
+      <resource><model>{0}Payload</model><minCardinality>2</minCardinality></resource></resource-requirement></requirement>
+)", schema);
+  int id = 1;
+  for (const auto& [site, from, to] : {std::tuple{"A", "t2", "t3"}, std::tuple{"B", "t2", "t3"}, std::tuple{"C", "t4", "t5"},
+                                       std::tuple{"D", "t4", "t5"}})
+    xml += fmt::format(R"(    <requirement id="{}"><spatial-requirement><location><id>{}</id></location></spatial-requirement>
+      <temporal-requirement><from>{}</from><to>{}</to></temporal-requirement><resource-requirement>
+      <resource><model>{}Payload</model><minCardinality>1</minCardinality></resource></resource-requirement></requirement>
+)", id++, site, from, to, schema);
+  xml += "  </requirements>\n  <constraints><temporal-constraints>\n";
+  for (int k = 1; k < 5; ++k) xml += fmt::format("    <lessThan lval=\"t{}\" rval=\"t{}\"/>\n", k, k + 1);
+  xml += "  </temporal-constraints></constraints>\n</mission>\n";
+  const auto mission = loadText(xml);
+  const auto in = instanceOf(mission);
+  auto loc = [&](const std::string& n) {
+    return static_cast<int>(std::find(in->locations.begin(), in->locations.end(), n) - in->locations.begin());
+  };
+  int payload = -1;
+  for (int t = 0; t < in->typeCount(); ++t)
+    if (in->types[static_cast<std::size_t>(t)].name == "Payload") payload = t;
+  REQUIRE(payload >= 0);
+  const auto closure = cp::travelClosureSeconds(*in);
+  auto d = [&](const std::string& a, const std::string& b) {
+    return static_cast<long long>(closure[static_cast<std::size_t>(payload)][static_cast<std::size_t>(loc(a) * in->locationCount() + loc(b))]);
+  };
+  const long long joint = std::min(std::max(d("A", "C"), d("B", "D")), std::max(d("A", "D"), d("B", "C")));
+  const int k3 = in->layerOf(static_cast<int>(std::find(in->timepoints.begin(), in->timepoints.end(), "t3") - in->timepoints.begin()));
+  const int k4 = in->layerOf(static_cast<int>(std::find(in->timepoints.begin(), in->timepoints.end(), "t4") - in->timepoints.begin()));
+  const auto pool = poolOf(*in, {{"SherpaTT", 2}, {"Payload", 2}});
+  long long budget = 1'000'000'000;
+  long long transport = 0, occupancy = 0;
+  for (const auto& f : cp::transportTravel(*in, pool, budget))
+    if (f.from == k3 && f.to == k4) transport = std::max<long long>(transport, f.seconds);
+  for (const auto& f : cp::occupancyTravel(*in, pool, budget))
+    if (f.from == k3 && f.to == k4) occupancy = std::max<long long>(occupancy, f.seconds);
+  CHECK(transport == joint);
+  CHECK(occupancy < joint / 2);
+  // Three payloads: the third may wait at C or D, so no payload needs to come from B.
+  const auto roomy = poolOf(*in, {{"SherpaTT", 2}, {"Payload", 3}});
+  long long spare = 0;
+  for (const auto& f : cp::transportTravel(*in, roomy, budget))
+    if (f.from == k3 && f.to == k4) spare = std::max<long long>(spare, f.seconds);
+  CHECK(spare < joint / 2);
+}
+
 TEST_CASE("visit routing: below the horizon of the generated witness plans") {
   Tally tally;
   for (auto [n, p, l, r] : {std::tuple{2, 4, 3, 4}, std::tuple{3, 8, 4, 8}, std::tuple{4, 16, 6, 16}})
@@ -391,7 +473,8 @@ TEST_CASE("visit routing: below the horizon of the generated witness plans") {
       INFO("size ", n, ",", p, ",", l, ",", r, " seed ", seed);
       checkFloorHolds(*instanceOf(made.mission), *made.mission, made.witness, tally);
     }
-  MESSAGE(tally.plans, " plans checked, routing floor stronger on ", tally.stronger);
+  MESSAGE(tally.plans, " plans checked, routing floor stronger on ", tally.stronger, "; ", tally.transportFacts,
+          " transport-travel facts checked");
   CHECK(tally.plans == 15);
   CHECK(tally.stronger >= 1);
 }
