@@ -68,6 +68,24 @@ using DecisionVars = std::function<void(const S& space, Gecode::IntVarArgs& ints
 template <class S>
 using FirstPlanStart = std::function<std::unique_ptr<S>(const S& root)>;
 
+/// Posts one LNS neighbourhood on `space` (a fresh clone of the root) around `best`: which
+/// decisions keep the best solution's values, and any further restriction of the neighbourhood.
+/// `iteration` counts the neighbourhoods of the run (0, 1, ...). Null: relaxAround with
+/// lnsRelaxProbability over the DecisionVars (the engine's default).
+template <class S>
+using NeighbourhoodPost = std::function<void(S& space, const S& best, Gecode::Rnd& rnd, std::uint64_t iteration)>;
+
+/// Keep each of `decisions` at its value in `best` with probability 1 - `relax` (Gecode::relax).
+template <class S>
+void relaxAround(S& space, const S& best, const DecisionVars<S>& decisions, Gecode::Rnd& rnd, double relax) {
+  Gecode::IntVarArgs xi, bi;
+  Gecode::BoolVarArgs xb, bb;
+  decisions(space, xi, xb);
+  decisions(best, bi, bb);
+  Gecode::relax(space, xi, bi, rnd, relax);
+  Gecode::relax(space, xb, bb, rnd, relax);
+}
+
 template <class S>
 concept MinimizeSpace = std::derived_from<S, Gecode::IntMinimizeSpace>;
 
@@ -124,15 +142,18 @@ bool drain(E& engine, EngineResult<S>& r, LimitStop& stop, const SolutionCallbac
 template <MinimizeSpace S>
 EngineResult<S> runLns(S& root, const SearchOptions& opts, std::uint64_t seed,
                        const SolutionCallback<S>& onSolution, const DecisionVars<S>& decisions,
-                       LimitStop& stop, const FirstPlanStart<S>& start = {});
+                       LimitStop& stop, const FirstPlanStart<S>& start = {},
+                       const NeighbourhoodPost<S>& neighbourhood = {});
 
 /// Run the strategy of `opts` from `root` (branchers posted; root is cloned, not consumed).
 /// `decisions` is needed for LNS only (without it LNS falls back to BAB); so is `start` (LNS's
-/// first plan is searched from it first, within opts.constructiveFails fails).
+/// first plan is searched from it first, within opts.constructiveFails fails), and `neighbourhood`
+/// (LNS's neighbourhoods; null: relaxAround over `decisions`).
 template <MinimizeSpace S>
 EngineResult<S> runEngine(S& root, const SearchOptions& opts, std::uint64_t seed,
                           const SolutionCallback<S>& onSolution,
-                          const DecisionVars<S>& decisions = {}, const FirstPlanStart<S>& start = {}) {
+                          const DecisionVars<S>& decisions = {}, const FirstPlanStart<S>& start = {},
+                          const NeighbourhoodPost<S>& neighbourhood = {}) {
   LimitStop stop(Limits::from(opts), Clock::now());
   EngineResult<S> r;
   if (root.status() == Gecode::SS_FAILED) {  // root propagation alone proves infeasibility
@@ -152,7 +173,7 @@ EngineResult<S> runEngine(S& root, const SearchOptions& opts, std::uint64_t seed
     }
     case Strategy::Lns:
       if (decisions) {
-        r = runLns(root, opts, seed, onSolution, decisions, stop, start);
+        r = runLns(root, opts, seed, onSolution, decisions, stop, start, neighbourhood);
         break;
       }
       [[fallthrough]];

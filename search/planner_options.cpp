@@ -208,6 +208,9 @@ std::vector<OptionSpec> buildTable() {
                      REDPLAN_REF(search.lnsGrowAfter), 0, 1e6));
   t.push_back(intOpt({"search.lns-max-growth", "", "LNS: the neighbourhood fail limit grows to at most this multiple of lns-iteration-fails", ""},
                      REDPLAN_REF(search.lnsMaxGrowth), 1, 1e6));
+  t.push_back(realOpt({"search.lns-horizon-slack", "",
+                       "LNS: a neighbourhood's horizon is at most (1 + this) times the best plan's (negative: no bound)", ""},
+                      REDPLAN_REF(search.lnsHorizonSlack), -1.0, 1e6));
   t.push_back(boolOpt({"search.random-tie-break", "", "break variable-selection ties at random (seeded)", ""},
                       REDPLAN_REF(search.randomTieBreak)));
   t.push_back(boolOpt({"search.payload-affinity", "",

@@ -70,6 +70,7 @@ struct SearchOptions {
   std::int64_t lnsProofEvery = 8;     ///< LNS: a complete run (doubling fail limit) every N neighbourhoods
   std::int64_t lnsGrowAfter = 8;      ///< LNS: double the neighbourhood fail limit after N without improvement (0 = never)
   std::int64_t lnsMaxGrowth = 128;    ///< LNS: the neighbourhood fail limit grows to at most this multiple
+  double lnsHorizonSlack = 0.25;      ///< LNS: a neighbourhood's horizon <= (1 + this) x the best plan's (< 0: none)
   bool randomTieBreak = false;        ///< break variable-selection ties at random (seeded)
   bool payloadAffinity = true;        ///< staged: payloads stay with their carriers, carriers fetch waiting loads
   bool constructive = true;           ///< LNS: first plan from the constructive greedy (search/constructive.hpp)

@@ -17,6 +17,7 @@
 #include "cp/plan/verifier.hpp"
 #include "search/branching.hpp"
 #include "search/constructive.hpp"
+#include "search/neighbourhood.hpp"
 #include "search/warm_start.hpp"
 
 namespace redplan::search {
@@ -308,7 +309,8 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
       offset = used;
       FirstPlanStart<cp::MissionModel> start;  // search.constructive (search/constructive.hpp)
       if (options.search.constructive && !best) start = [](const cp::MissionModel& root) { return constructiveStart(root); };
-      auto r = runEngine<cp::MissionModel>(*run.root, so, options.seed, onSolution, decisions, start);
+      auto r = runEngine<cp::MissionModel>(*run.root, so, options.seed, onSolution, decisions, start,
+                                           missionNeighbourhood(options.search));
       const auto flow = flowStats(*run.root);
       result.stats.flow.checks += flow.checks;
       result.stats.flow.lpChecks += flow.lpChecks;

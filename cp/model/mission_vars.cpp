@@ -426,7 +426,17 @@ IntVarArgs MissionVars::postReliabilityAndSafety(Home home) {
     // prune a subtree whose routes were fixed and enumerated the times second by second
     // (relay-three-sites: 1.6 M nodes in 5 s without a proof).
     const int hmax = std::max(0, in.horizonMax);
-    IntVar dur(home, std::min(requirementMinSeconds(in.options.semantics), hmax), hmax);
+    // The mission's duration bounds of this very interval go on dur as well: stated on the times
+    // only, a reliability bound below the minimum duration made the two constraints creep the
+    // times towards each other one second per round across the whole horizon before failing
+    // (generated (6,32,8,32) seed 3: one LNS neighbourhood, 92 nodes, 868 M propagations, 10 s).
+    int durMin = std::min(requirementMinSeconds(in.options.semantics), hmax), durMax = hmax;
+    for (const auto& d : in.durations) {
+      if (d.from != req.from || d.to != req.to) continue;
+      if (d.min >= 0) durMin = std::max<long long>(durMin, std::min<long long>(d.min, hmax));
+      if (d.max >= 0) durMax = std::min<long long>(durMax, std::max<long long>(d.max, 0));
+    }
+    IntVar dur(home, std::min(durMin, durMax), durMax);
     if (inside.size() > 0) linear(home, inside, IRT_EQ, dur);
     durations << dur;
     rel(home, dur == times_[req.to] - times_[req.from]);

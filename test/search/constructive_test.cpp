@@ -4,14 +4,13 @@
 // nodes, and is the same for the same mission.
 #include <doctest/doctest.h>
 
-#include "cp/generator/generator.hpp"
 #include "cp/mission/mission_reader.hpp"
 #include "cp/model/mission_model.hpp"
 #include "cp/plan/verifier.hpp"
-#include "orgmodel/loader.hpp"
 #include "search/branching.hpp"
 #include "search/constructive.hpp"
 #include "search/solve.hpp"
+#include "test/search/generated_mission.hpp"
 
 using namespace redplan;
 using namespace redplan::search;
@@ -19,18 +18,7 @@ using namespace redplan::search;
 namespace {
 
 std::shared_ptr<const cp::Mission> generated(int mobile, int payloads, int sites, int requirements, std::uint64_t seed) {
-  static const auto model =
-      orgmodel::loadOrganizationModel(std::string(cp::kDefaultOrganizationModel), orgmodel::Catalog::fromEnvironment());
-  REQUIRE(model.model);
-  cp::GeneratorOptions g;
-  g.mobile = mobile;
-  g.payloads = payloads;
-  g.sites = sites;
-  g.requirements = requirements;
-  g.seed = seed;
-  const auto out = cp::generateMission(g, model.model);
-  REQUIRE(out.generated);
-  return out.generated->mission;
+  return test::generatedMission(mobile, payloads, sites, requirements, seed);
 }
 
 /// The first plan's progress (nodes and fails up to it).
