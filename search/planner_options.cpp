@@ -223,6 +223,10 @@ std::vector<OptionSpec> buildTable() {
                       REDPLAN_REF(search.constructive)));
   t.push_back(intOpt({"search.constructive-fails", "", "lns: fail limit of the first descent from the greedy plan", ""},
                      REDPLAN_REF(search.constructiveFails), 1, 1e9));
+  t.push_back(boolOpt({"search.relaxation-proof", "",
+                       "where the search ends under a leg restriction, search the carry-free relaxation for a "
+                       "cheaper plan; if it has none, the answer is exact (optimal or infeasible)", ""},
+                      REDPLAN_REF(search.relaxationProof)));
   t.push_back(choiceOpt({"search.branching", "branching",
                          "branchers: staged (compositions, agents, routes layer by layer), model-default, or "
                          "staged-agent-routes (routes agent by agent, immobile ones from the transport flow)", ""},
@@ -299,6 +303,10 @@ std::vector<OptionSpec> buildTable() {
                       "search every timepoint order the temporal network allows when there are at most this many "
                       "(0: one order only, named as a restriction)", ""},
                      REDPLAN_REF(model.maxOrders), 0, 100000));
+  t.push_back(boolOpt({"model.merge-orders", "",
+                       "search one order per class of equivalent orders (images of each other under a swap of twin "
+                       "requirements; false: every order, for comparison)", ""},
+                      REDPLAN_REF(model.mergeOrders)));
   t.push_back(intOpt({"model.waypoints", "",
                       "free layers per gap between timepoints, for several legs per gap (-1: as many as the "
                       "lone-carrier lemma needs, else none)", ""},

@@ -23,6 +23,7 @@
 
 #include <gecode/int.hh>
 
+#include <map>
 #include <vector>
 
 #include "cp/model/model_instance.hpp"
@@ -62,15 +63,32 @@ struct LayerFact {
 [[nodiscard]] std::vector<LayerFact> occupancyTravel(const ModelInstance& in, const std::vector<int>& usedPool,
                                                      long long& budget);
 
+/// Transport travel: between a layer k where requirements end and a later layer k2 where some
+/// start, per class, the agents held at k (at least heldAt per location; the rest of the pool
+/// anywhere) must meet the demand at k2; tau(k2) - tau(k) >= the least d such that a transport
+/// moving no agent farther than d (travel closure) meets it (a bottleneck transportation
+/// problem, decided by flow::MinCostFlow per candidate d). Joint over all locations, where
+/// occupancy travel looks at one requirement at a time. `memo`: results by (class, supply, demand).
+[[nodiscard]] std::vector<LayerFact> transportTravel(const ModelInstance& in, const std::vector<int>& usedPool,
+                                                     long long& budget,
+                                                     std::map<std::vector<long long>, long long>* memo = nullptr);
+
 /// Earliest layer times and least requirement durations implied by the time constraints, the
 /// requirement start bounds, `facts` and `layerFacts` (longest paths over the layers).
 struct TimeFloors {
   bool feasible = true;                 ///< false: the facts contradict the layer order or horizon
   std::vector<long long> earliest;      ///< per layer [s]
   std::vector<long long> duration;      ///< per requirement: tau(to) - tau(from) [s]
+  std::vector<long long> tail;          ///< per layer: H - tau(layer) [s] (longest path to the last layer)
 };
 [[nodiscard]] TimeFloors timeFloors(const ModelInstance& in, const std::vector<SharedTravel>& facts,
                                     const std::vector<LayerFact>& layerFacts);
+
+/// The horizon floor of plans that use at most pool[t] agents of type t (non-start requirements
+/// are served by used agents): the time floors' horizon (shared and occupancy travel with this
+/// pool) and, with `visits`, the carrier-visit routing floor (cp/model/visit_bounds.hpp);
+/// horizonMax + 1 when no such plan fits the horizon cap. What fleetProfileTable uses per vector.
+[[nodiscard]] long long poolHorizonFloor(const ModelInstance& in, const std::vector<int>& pool, bool visits);
 
 /// The fleet profile: the mobile types enumerated (those with agents) and one entry per used-count
 /// vector that is not impossible. Empty `types` and entries when it does not apply (allow-partial,
