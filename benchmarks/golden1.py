@@ -11,7 +11,8 @@ copied into the repository) and solves each under /usr/bin/time:
              and with t-init-1 < t-end-0, so the end requirement (10 Vehicles back at the depot)
              is a task and not read as a second start requirement.
 
-It also computes the CVRP optimum of the same 40 customers (all on a circle of radius 30 around
+It builds two plans of the variant by hand (ten vehicles with four customers each; the CVRP-optimal
+two arcs of twenty) and checks them with `redplan verify`. It also computes the CVRP optimum of the same 40 customers (all on a circle of radius 30 around
 the depot): a lower bound from the shortest customer-to-customer and depot distances, and the best
 split of the circle into two arcs (a feasible CVRP solution); the corpus has no best known solution
 for this 40-customer subset (vrp-bks.csv lists Golden_1 with its 240 customers).
@@ -51,8 +52,8 @@ def derive(text, variant):
     return text
 
 
-def cvrp_bounds(vrp_file):
-    """(lower bound, best two-arc solution, routes needed) of the CVRP on the .vrp file's customers."""
+def read_vrp(vrp_file):
+    """(header, coordinates, demands, depot) of a CVRPLIB-style file with a depot by coordinates."""
     head, coords, demand, depot = {}, {}, {}, None
     section = None
     with open(vrp_file) as f:
@@ -74,6 +75,12 @@ def cvrp_bounds(vrp_file):
                 demand[int(parts[0])] = int(parts[1])
             elif section == "DEPOT_SECTION" and parts[0] != "-1" and depot is None:
                 depot = (float(parts[0]), float(parts[1]))
+    return head, coords, demand, depot
+
+
+def cvrp_bounds(vrp_file):
+    """(lower bound, best two-arc solution, routes needed) of the CVRP on the .vrp file's customers."""
+    head, coords, demand, depot = read_vrp(vrp_file)
     cap, limit = float(head["CAPACITY"]), float(head.get("DISTANCE", "inf"))
     nodes = sorted(coords)
     d = lambda a, b: math.dist(a, b)
@@ -134,6 +141,60 @@ def solve(redplan, name, text, work, limit, max_size):
     return row
 
 
+def witness(text, vrp_file, routes):
+    """A plan of the variant built by hand: vehicle j loads the commodities of the customers in
+    routes[j] at the depot, leaves when its reconfiguration is over (rho = t_a |CS| + t_b |GA|, every
+    start agent its own coalition: 700 s x (1 + load)), drops each customer's demand there (the
+    requirement lasts 1 s while the vehicle waits) and returns to the depot."""
+    where = locations(text)
+    demand = read_vrp(vrp_file)[2]
+    times = {"t-init-0": 0.0, "t-init-1": 1.0}
+    agents, legs, reqs, commodity = [], [], {}, {}
+    next_commodity, back = 0, 0.0
+    for j, seq in enumerate(routes):
+        vehicle = f"Vehicle#{j}"
+        load = [f"Commodity#{next_commodity + c}" for c in range(sum(demand[i] for i in seq))]
+        next_commodity += len(load)
+        t = 700.0 * (1 + len(load))
+        stays = [{"location": "depot0", "arrival": 0.0, "departure": t}]
+        here, aboard = "depot0", list(load)
+        for c in load:
+            commodity[c] = [{"location": "depot0", "arrival": 0.0, "departure": t}]
+        for i in seq:
+            arrive = t + math.dist(where[here], where[f"l{i}"])
+            legs.append({"from": here, "to": f"l{i}", "departure": t, "arrival": arrive, "carriers": [vehicle],
+                         "carried": list(aboard)})
+            dropped, aboard = aboard[:demand[i]], aboard[demand[i]:]
+            times[f"t{i}-0"], times[f"t{i}-1"] = arrive, arrive + 1.0
+            reqs[i - 1] = dropped + [vehicle]
+            t, here = arrive + 1.0, f"l{i}"
+            stays.append({"location": here, "arrival": arrive, "departure": t})
+            for c in dropped:
+                commodity[c].append({"location": here, "arrival": arrive, "departure": None})
+            for c in aboard:
+                commodity[c].append({"location": here, "arrival": arrive, "departure": t})
+        arrive = t + math.dist(where[here], where["depot0"])
+        legs.append({"from": here, "to": "depot0", "departure": t, "arrival": arrive, "carriers": [vehicle], "carried": []})
+        stays.append({"location": "depot0", "arrival": arrive, "departure": None})
+        back = max(back, arrive)
+        agents.append({"agent": vehicle, "type": VRP + "Vehicle", "route": stays})
+    times["t-end-0"], times["t-end-1"] = back, back + 1.0
+    routes_out = agents + [{"agent": c, "type": VRP + "Commodity", "route": r} for c, r in commodity.items()]
+    vehicles = [f"Vehicle#{j}" for j in range(10)]
+    requirements = [{"id": 40, "location": "depot0", "from": "t-init-0", "to": "t-init-1",
+                     "agents": [f"Commodity#{c}" for c in range(800)] + vehicles, "satisfied": True},
+                    {"id": 41, "location": "depot0", "from": "t-end-0", "to": "t-end-1", "agents": vehicles,
+                     "satisfied": True}]
+    requirements += [{"id": r, "location": f"l{r + 1}", "from": f"t{r + 1}-0", "to": f"t{r + 1}-1", "agents": a,
+                      "satisfied": True} for r, a in sorted(reqs.items())]
+    return {"format": "redplan-plan", "format_version": 1, "generator": "benchmarks/golden1.py",
+            "options": {"min_activity_s": 0.0, "rho": "paper", "templ_compat": False, "allow_partial": False,
+                        "alpha": 1.0, "beta": -100.0, "epsilon": -10.0, "e_max_kwh": None, "distance": "auto",
+                        "leg_policy": "free"},
+            "status": "feasible", "restrictions": [], "times": [{"timepoint": k, "time": v} for k, v in times.items()],
+            "requirements": requirements, "agents": routes_out, "legs": legs}
+
+
 def main():
     build = sys.argv[1] if len(sys.argv) > 1 else "build"
     redplan = os.path.join(build, "redplan")
@@ -152,6 +213,26 @@ def main():
         for name, variant in (("velocity", False), ("variant", True)):
             print(f"golden1: solving {name} ({limit} s)", file=sys.stderr)
             rows.append(solve(redplan, name, derive(text, variant), work, limit, max_size))
+        # Hand-built plans of the variant (not found by the solver), checked by `redplan verify`.
+        variant = derive(text, True)
+        mission = os.path.join(work, "variant.xml")
+        with open(mission, "w") as f:
+            f.write(variant)
+        where = locations(variant)
+        for name, routes in (("witness: 10 vehicles x 4 customers", [list(range(4 * j + 1, 4 * j + 5)) for j in range(10)]),
+                             ("witness: CVRP-optimal 2 arcs of 20", [list(range(1, 21)), list(range(21, 41))])):
+            plan = witness(variant, base + ".vrp", routes)
+            path = os.path.join(work, "witness.plan.json")
+            with open(path, "w") as f:
+                json.dump(plan, f)
+            v = run([redplan, "verify", mission, path])
+            score = re.search(r"SAF (\S+), E (\S+) kWh.*cost (\S+)", v.stdout + v.stderr)
+            rows.append({"mission": "variant, " + name, "time_limit": "", "exit": v.returncode, "status": "hand-built",
+                         "elapsed_s": "", "time_to_first_s": "", "nodes": "", "peak_mb": "",
+                         "cost": score.group(3) if score else "", "energy_kwh": score.group(2) if score else "",
+                         "saf": score.group(1).rstrip(",") if score else "", "verified": v.returncode == 0,
+                         "vehicle_distance_m": round(sum(math.dist(where[l["from"]], where[l["to"]]) for l in plan["legs"]), 3),
+                         "note": ""})
     with open(out + ".csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         w.writeheader()
@@ -172,7 +253,9 @@ def main():
                 f"lower bound {lower:.4f}, best two-arc solution {best:.4f}, so the optimum lies between. The corpus has no "
                 "best known solution for this subset (vrp-bks.csv: Golden_1 with 240 customers, 5623.47, not comparable). "
                 "redplan minimises energy (power x horizon), not distance; the vehicle distance of a verified plan "
-                "is the number to set beside the CVRP optimum.\n")
+                "is the number to set beside the CVRP optimum. The two hand-built plans show why the comparison is not "
+                "meaningful for redplan's cost: the reconfiguration before the first leg, rho = 700 s x (1 + load), sets the "
+                "horizon, so ten lightly loaded vehicles (more distance) give a far better plan than the CVRP-optimal two.\n")
     print(open(out + ".md").read())
 
 
