@@ -13,8 +13,9 @@ Missions: the generated partial-order, twin and unordered ferry missions of the 
                   minizinc --solver redplan -s --time-limit L (fzn-redplan: Gecode with redplan's globals)
   decision-gecode the same export through stock Gecode and share/minizinc/redplan/decomposition
                   (a subset: it is slow), --time-limit G
-`--model.transit-legs 0` because the export writes the layered leg timing (docs/embedding.md);
-both then name the same restriction ids. Writes orders-compare.csv and orders-compare.md.
+`--model.transit-legs 0` because the export writes the layered leg timing (docs/embedding.md), and
+`--search.relaxation-proof false` because the export cannot run that after-the-fact proof: both
+then search the same restricted model and name the same restriction ids. Writes orders-compare.csv and orders-compare.md.
 """
 import argparse
 import csv
@@ -41,7 +42,7 @@ def run(cmd, timeout, env=None):
 
 def branch(build, mission, limit, merge):
     cmd = [str(build / "redplan"), "solve", str(mission), "--model.transit-legs", "0", "--strategy", "bab",
-           "--time-limit", str(limit), "--json"]
+           "--time-limit", str(limit), "--json", "--search.relaxation-proof", "false"]
     if not merge:
         cmd += ["--model.merge-orders", "false"]
     rc, out, err, wall = run(cmd, limit + 120)
@@ -52,7 +53,7 @@ def branch(build, mission, limit, merge):
     plan = j.get("plan") or {}
     cost = (plan.get("cost") or {}).get("cost")
     return {"status": j["status"], "cost": cost, "nodes": j["search"]["nodes"], "seconds": j["search"]["elapsed"],
-            "wall": wall, "orders": j.get("orders", {}).get("searched"), "merged": j.get("orders", {}).get("merged"),
+            "wall": wall, "setup": j["search"]["model_seconds"], "orders": j.get("orders", {}).get("searched"), "merged": j.get("orders", {}).get("merged"),
             "restrictions": " ".join(sorted(r["id"] for r in j["restrictions"]))}
 
 
@@ -95,7 +96,7 @@ def decision(build, mzn, limit, solver, env):
     solve_time = stats.get("solveTime")
     return {"status": status, "cost": float(scores[-1]) if scores else None, "nodes": int(nodes) if nodes else None,
             "seconds": float(solve_time) if solve_time else wall, "wall": wall,
-            "flatten": float(stats["flatTime"]) if "flatTime" in stats else None}
+            "setup": float(stats["flatTime"]) if "flatTime" in stats else None}
 
 
 def exact(status, restrictions):
@@ -136,24 +137,76 @@ def main():
             norders = header_orders(mzn)
             d = decision(build, mzn, args.limit, "redplan", env)
             rows.append(dict(mission=name, formulation="branch", orders=b.get("orders"), **{k: b.get(k) for k in
-                             ("status", "cost", "nodes", "seconds", "restrictions")}))
+                             ("status", "cost", "nodes", "seconds", "setup", "restrictions")}))
             rows.append(dict(mission=name, formulation="branch-unmerged", orders=bu.get("orders"), **{k: bu.get(k) for k in
-                             ("status", "cost", "nodes", "seconds", "restrictions")}))
+                             ("status", "cost", "nodes", "seconds", "setup", "restrictions")}))
             rows.append(dict(mission=name, formulation="decision-redplan", orders=norders, status=exact(d["status"], rids),
-                             cost=d["cost"], nodes=d["nodes"], seconds=d["seconds"], restrictions=rids))
+                             cost=d["cost"], nodes=d["nodes"], seconds=d["seconds"], setup=d["setup"], restrictions=rids))
             if name in gecode_subset:
                 g = decision(build, mzn, args.gecode_limit, "gecode", env)
                 rows.append(dict(mission=name, formulation="decision-gecode", orders=norders,
                                  status=exact(g["status"], rids), cost=g["cost"], nodes=g["nodes"], seconds=g["seconds"],
-                                 restrictions=rids))
+                                 setup=g["setup"], restrictions=rids))
     out = Path(args.out)
-    fields = ["mission", "formulation", "orders", "status", "cost", "nodes", "seconds", "restrictions"]
+    fields = ["mission", "formulation", "orders", "status", "cost", "nodes", "seconds", "setup", "restrictions"]
     with open(out / "orders-compare.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=fields)
         w.writeheader()
         for r in rows:
             w.writerow({k: r.get(k) for k in fields})
     print(f"wrote {out / 'orders-compare.csv'} ({len(rows)} rows)", file=sys.stderr)
+    write_markdown(rows, out / "orders-compare.md", args)
+
+
+def cell(r):
+    if r is None:
+        return "-"
+    cost = "" if r.get("cost") is None else f" {r['cost']:.6f}"
+    nodes = "-" if r.get("nodes") is None else r["nodes"]
+    return f"{r['status']}{cost}, {nodes} nodes, {r['seconds']:.2f} s"
+
+
+def write_markdown(rows, path, args):
+    by = {}
+    for r in rows:
+        by.setdefault(r["mission"], {})[r["formulation"]] = r
+    forms = ["branch", "branch-unmerged", "decision-redplan", "decision-gecode"]
+    lines = ["# Timepoint order: branch over the orders against the order as a decision",
+             "",
+             "Generated by `benchmarks/orders_compare.py --limit {:g} --gecode-limit {:g}` (docs/design/model.md, "
+             "\"Timepoint order: branch or decision\"). `orders`: the orders covered (after merging equivalent ones; "
+             "unmerged: every admitted order). Status, best exact score, nodes, seconds of search (solve: search time, "
+             "`setup` in the CSV: building and posting every order's model; MiniZinc: solveTime, `setup`: flatTime); "
+             "a run stopped by the limit says feasible/unknown. solve runs with --search.relaxation-proof false, so that "
+             "both formulations search the same restricted model and name the same restriction ids. Restriction ids are the same in every row of a mission "
+             "(the export names what solve --model.transit-legs 0 names).".format(args.limit, args.gecode_limit),
+             "",
+             "| mission | orders (merged / all) | restrictions | branch (solve) | branch, unmerged | decision (fzn-redplan) | decision (stock Gecode) |",
+             "|---|---|---|---|---|---|---|"]
+    agree = total = 0
+    sums = {f: [0.0, 0, 0, 0.0] for f in forms}  # seconds, nodes, missions proved, setup seconds (proved)
+    for m, f in by.items():
+        b, u = f.get("branch"), f.get("branch-unmerged")
+        lines.append(f"| {m} | {b.get('orders')} / {u.get('orders')} | {b.get('restrictions') or 'none'} | "
+                     + " | ".join(cell(f.get(x)) for x in forms[0:4]) + " |")
+        d = f.get("decision-redplan")
+        if b.get("cost") is not None and d and d.get("cost") is not None:
+            total += 1
+            agree += abs(b["cost"] - d["cost"]) <= 1e-6
+        for x in forms:
+            r = f.get(x)
+            if r and r["status"] in ("optimal", "infeasible", "optimal-under-restriction", "infeasible-under-restriction"):
+                sums[x][0] += r["seconds"]
+                sums[x][1] += r["nodes"] or 0
+                sums[x][2] += 1
+                sums[x][3] += r.get("setup") or 0.0
+    lines += ["", f"Scores equal (1e-6) between branch and decision (fzn-redplan) on {agree} of {total} missions with a plan in both.",
+              "", "| formulation | missions proved | search seconds (proved ones) | setup seconds (proved ones) | nodes (proved ones) |", "|---|---|---|---|---|"]
+    for x in forms:
+        n = sum(1 for f in by.values() if x in f)
+        lines.append(f"| {x} | {sums[x][2]} of {n} | {sums[x][0]:.2f} | {sums[x][3]:.2f} | {sums[x][1]} |")
+    path.write_text("\n".join(lines) + "\n")
+    print(f"wrote {path}", file=sys.stderr)
 
 
 if __name__ == "__main__":
