@@ -2,6 +2,7 @@
 // End-to-end tests of `redplan solve`: exit codes 0 / 1 / 2 / 3 / 8 / 9, the plan file (top-level
 // status, restrictions and caps, accepted by `redplan verify`), no output file on bad input, config
 // files and --print-options.
+#include <cmath>
 #include <doctest/doctest.h>
 
 #include <cstdio>
@@ -85,17 +86,32 @@ TEST_CASE("solve cli: two carriers with payloads exit 8, status optimal-under-re
 
 TEST_CASE("solve cli: two rovers with nothing to carry are exact with legs across layers, restricted without") {
   // two-rovers-image: lemma "no cargo" (docs/design/model.md), exit 0 and no restriction; the
-  // layered model alone (model.transit-legs 0) names one leg per gap and exits 8.
+  // layered model alone (model.transit-legs 0) names one leg per gap and exits 8 without the
+  // proof by relaxation, and with it (the default) the relaxation, which has no cargo either,
+  // proves the restricted optimum exact.
   Run exact = runRedplan("solve " + tiny("two-rovers-image.xml") + " --time-limit 30 --json");
   CHECK(exact.code == 0);
   const auto e = nlohmann::json::parse(exact.out);
   CHECK(e["status"] == "optimal");
   CHECK(e["restrictions"].empty());
-  Run layered = runRedplan("solve " + tiny("two-rovers-image.xml") + " --time-limit 30 --model.transit-legs 0 --json");
+  CHECK(e["relaxation"]["outcome"] == "not-tried");
+  Run layered = runRedplan("solve " + tiny("two-rovers-image.xml") +
+                           " --time-limit 30 --model.transit-legs 0 --search.relaxation-proof=false --json");
   CHECK(layered.code == 8);
   const auto l = nlohmann::json::parse(layered.out);
   CHECK(l["status"] == "optimal-under-restriction");
   CHECK(l["restrictions"][0]["id"] == "one-leg-per-gap");
+  Run proved = runRedplan("solve " + tiny("two-rovers-image.xml") + " --time-limit 30 --model.transit-legs 0 --json");
+  CHECK(proved.code == 0);
+  const auto p = nlohmann::json::parse(proved.out);
+  CHECK(p["status"] == "optimal");
+  CHECK(p["restrictions"].empty());
+  CHECK(p["relaxation"]["outcome"] == "proved");
+  CHECK(std::abs(p["plan"]["cost"]["cost"].get<double>() - e["plan"]["cost"]["cost"].get<double>()) <= 1e-6);
+  // Two carriers with a relay: the relaxation has a cheaper plan, so the restriction stays.
+  Run relay = runRedplan("solve " + tiny("relay-three-sites.xml") + " --time-limit 30 --json");
+  CHECK(relay.code == 8);
+  CHECK(nlohmann::json::parse(relay.out)["relaxation"]["outcome"] == "refuted");
 }
 
 TEST_CASE("solve cli: the flow check's counters are in --json and the summary, zero when it is off") {

@@ -49,7 +49,7 @@ agree() {
 
 for mission in "$src"/missions/tiny/*.xml; do
   name=$(basename "$mission" .xml)
-  "$build/redplan" solve "$mission" --model.transit-legs 0 --strategy bab --time-limit 60 --json >"$tmp/$name.json" 2>/dev/null
+  "$build/redplan" solve "$mission" --model.transit-legs 0 --search.relaxation-proof=false --strategy bab --time-limit 60 --json >"$tmp/$name.json" 2>/dev/null
   st=$(sed -n 's/^  "status": "\([a-z-]*\)",\{0,1\}$/\1/p' "$tmp/$name.json" | head -1)
   cost=$(sed -n 's/^ *"cost": \(-\{0,1\}[0-9][0-9.e+-]*\),\{0,1\}$/\1/p' "$tmp/$name.json" | head -1)
   "$build/redplan" export-mzn "$mission" -o "$tmp/$name.mzn" 2>"$tmp/$name.export.err" \
@@ -86,7 +86,7 @@ done
 # order (--max-orders 0, solve's model.max-orders = 0), and a fixed waypoint count below what the
 # lone-carrier lemma asks for.
 po=$src/missions/tiny/partial-order-visits-a.xml
-"$build/redplan" solve "$po" --model.transit-legs 0 --strategy bab --model.max-orders 0 --json >"$tmp/po0.json" 2>/dev/null
+"$build/redplan" solve "$po" --model.transit-legs 0 --search.relaxation-proof=false --strategy bab --model.max-orders 0 --json >"$tmp/po0.json" 2>/dev/null
 cost=$(sed -n 's/^ *"cost": \(-\{0,1\}[0-9][0-9.e+-]*\),\{0,1\}$/\1/p' "$tmp/po0.json" | head -1)
 "$build/redplan" export-mzn "$po" --max-orders 0 -o "$tmp/po0.mzn" 2>/dev/null
 grep -q '^%   timepoint-order: ' "$tmp/po0.mzn" || { echo "FAIL --max-orders 0: the header does not name timepoint-order"; status=1; }
@@ -100,7 +100,7 @@ grep -q '^%   legs-per-gap: at most 2 legs' "$tmp/f1.mzn" || { echo "FAIL --wayp
 docked=$tmp/relay-docked.xml
 awk '/<\/resource-requirement>/ && !done { print; print "      <start-coalition/>"; done = 1; next } { print }' \
   "$src/missions/tiny/relay-three-sites.xml" >"$docked"
-"$build/redplan" solve "$docked" --model.transit-legs 0 --strategy bab --time-limit 60 --json >"$tmp/docked.json" 2>/dev/null
+"$build/redplan" solve "$docked" --model.transit-legs 0 --search.relaxation-proof=false --strategy bab --time-limit 60 --json >"$tmp/docked.json" 2>/dev/null
 st=$(sed -n 's/^  "status": "\([a-z-]*\)",\{0,1\}$/\1/p' "$tmp/docked.json" | head -1)
 cost=$(sed -n 's/^ *"cost": \(-\{0,1\}[0-9][0-9.e+-]*\),\{0,1\}$/\1/p' "$tmp/docked.json" | head -1)
 "$build/redplan" export-mzn "$docked" -o "$tmp/docked.mzn" 2>/dev/null
