@@ -15,6 +15,7 @@ each. Every final plan is re-checked with `redplan verify`.
 
 Usage: benchmarks/fleet_bound.py [BUILD_DIR]   environment: PAPER_TIMES=60,600 GEN_TIME=10
   SEEDS=1,2,3 SIZES="2,4,3,4 3,8,4,8 4,16,6,16 6,32,8,32" OUT=benchmarks/results/fleet-bound
+  REDUCED_TIME=60 (also solve the paper mission without CREX and CoyoteIII, SAF-free, that long)
 """
 import concurrent.futures
 import csv
@@ -25,6 +26,10 @@ import sys
 import tempfile
 
 PAPER = "missions/paper/lunar-transterra.xml"
+# CSV columns (every row has them; None where they do not apply).
+FIELDS = dict.fromkeys(["mission", "seed", "time_limit", "fleet_bound", "status", "cost", "bound", "gap", "saf", "energy_kwh",
+                        "energy_bound_kwh", "energy_bound_off_kwh", "root_bound", "root_bound_off", "verified",
+                        "energy_run_status", "energy_run_kwh", "energy_run_bound_kwh", "energy_run_verified"])
 
 
 def run(cmd):
@@ -48,6 +53,20 @@ def root_bound(redplan, mission, fleet, extra=()):
 
 def fmt(x, digits=4):
     return "-" if x is None else f"{x:.{digits}f}"
+
+
+def reduced_fleet(mission_text, drop):
+    """The mission without the agent types in `drop` (their resources and their counts in the
+    start requirement): a smaller search space in which the same solver looks for the plans the
+    full fleet's search misses (every plan of it is a plan of the full mission, the dropped
+    agents staying at the start)."""
+    import re
+    for t in drop:
+        mission_text = re.sub(r"\s*<resource>\s*<model>[^<]*#" + t + r"</model>\s*<maxCardinality>\d+</maxCardinality>\s*</resource>",
+                              "", mission_text)
+        mission_text = re.sub(r"\s*<resource>\s*<model>[^<]*#" + t + r"</model>\s*<minCardinality>\d+</minCardinality>\s*</resource>",
+                              "", mission_text, count=1)
+    return mission_text
 
 
 def main():
@@ -88,6 +107,24 @@ def main():
                      "energy_run_status": eout.get("status"), "energy_run_kwh": ecost.get("energy_kwh"),
                      "energy_run_bound_kwh": None if eb is None or emax is None else (eb + 100.0) * emax,
                      "energy_run_verified": everified})
+    reduced_time = os.environ.get("REDUCED_TIME", "")
+    if reduced_time:
+        # The paper mission without CREX and CoyoteIII, SAF-free, same limit: what the search finds
+        # when the agents it keeps moving for nothing are gone (E_max differs, so only E compares).
+        text = open(PAPER).read()
+        variant = os.path.join(work, "paper-sherpa-only.xml")
+        with open(variant, "w") as f:
+            f.write(reduced_fleet(text, ["CREX", "CoyoteIII"]))
+        plan = os.path.join(work, "paper-sherpa-only.json")
+        out, verified = solve(redplan, variant, ["--time-limit", reduced_time, "--weights", "1,-100,0"], plan)
+        cost = out.get("plan", {}).get("cost", {}) if out.get("plan") else {}
+        reduced = {"time_limit": float(reduced_time), "status": out.get("status"), "energy_kwh": cost.get("energy_kwh"),
+                   "verified": verified}
+        rows.append(dict(FIELDS, mission="paper without CREX and CoyoteIII", seed=1, time_limit=float(reduced_time),
+                         fleet_bound="true", energy_run_status=out.get("status"), energy_run_kwh=cost.get("energy_kwh"),
+                         energy_run_verified=verified))
+    else:
+        reduced = None
     for (n, p, l, r) in sizes:
         for seed in seeds:
             tag = f"{n}-{p}-{l}-{r}-s{seed}"
@@ -109,7 +146,7 @@ def main():
                              "root_bound": roots[fleet], "root_bound_off": roots["false"], "verified": verified,
                              "energy_run_status": None, "energy_run_kwh": None, "energy_run_bound_kwh": None,
                              "energy_run_verified": None})
-    fields = list(rows[0].keys())
+    fields = list(FIELDS)
     with open(out_base + ".csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=fields)
         w.writeheader()
@@ -136,11 +173,16 @@ def main():
                   f"{fmt(100 * x['gap'] if x['gap'] is not None else None, 3)} % | {fmt(x['saf'])} | {fmt(x['energy_kwh'], 2)} | "
                   f"{fmt(x['energy_run_kwh'], 2)} | {fmt(x['energy_run_bound_kwh'], 2)} | {fmt(x['energy_bound_kwh'], 2)} | "
                   f"{fmt(x['energy_bound_off_kwh'], 2)} | {fmt(ratio, 1)} | {x['verified']} / {x['energy_run_verified']} |")
+    if reduced:
+        md += ["", "Paper mission without CREX and CoyoteIII (their resources and start counts removed; "
+               f"SAF-free, {reduced['time_limit']:g} s): status {reduced['status']}, "
+               f"E {fmt(reduced['energy_kwh'], 2)} kWh, verified {reduced['verified']}. Its plan with the dropped "
+               "agents left at the lander is a plan of the full mission."]
     md += ["", f"## Generated missions ({gen_time} s)", "",
            "| size (N,P,L,R) | seed | fleet bound | root bound | status | cost | bound | gap | SAF | verified |",
            "|---|---|---|---|---|---|---|---|---|---|"]
     for x in rows:
-        if x["mission"] == PAPER:
+        if not x["mission"].startswith("generated"):
             continue
         gap = fmt(100 * x["gap"], 2) if x["gap"] is not None else "-"
         md.append(f"| {x['mission'].split(' ')[1]} | {x['seed']} | {x['fleet_bound']} | {fmt(x['root_bound'])} | {x['status']} | "
