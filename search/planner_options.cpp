@@ -208,6 +208,9 @@ std::vector<OptionSpec> buildTable() {
                      REDPLAN_REF(search.lnsGrowAfter), 0, 1e6));
   t.push_back(intOpt({"search.lns-max-growth", "", "LNS: the neighbourhood fail limit grows to at most this multiple of lns-iteration-fails", ""},
                      REDPLAN_REF(search.lnsMaxGrowth), 1, 1e6));
+  t.push_back(realOpt({"search.lns-horizon-slack", "",
+                       "LNS: a neighbourhood's horizon is at most (1 + this) times the best plan's (negative: no bound)", ""},
+                      REDPLAN_REF(search.lnsHorizonSlack), -1.0, 1e6));
   t.push_back(boolOpt({"search.random-tie-break", "", "break variable-selection ties at random (seeded)", ""},
                       REDPLAN_REF(search.randomTieBreak)));
   t.push_back(boolOpt({"search.payload-affinity", "",
@@ -222,7 +225,7 @@ std::vector<OptionSpec> buildTable() {
                      REDPLAN_REF(search.constructiveFails), 1, 1e9));
   t.push_back(boolOpt({"search.relaxation-proof", "",
                        "where the search ends under a leg restriction, search the carry-free relaxation for a "
-                       "cheaper plan; if it has none, the answer is exact (optimal or infeasible)", ""},
+                       "cheaper plan (within max(2 s, the search's time) and the limits left); if it has none, the answer is exact (optimal or infeasible)", ""},
                       REDPLAN_REF(search.relaxationProof)));
   t.push_back(choiceOpt({"search.branching", "branching",
                          "branchers: staged (compositions, agents, routes layer by layer), model-default, or "

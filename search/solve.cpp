@@ -18,6 +18,7 @@
 #include "cp/plan/verifier.hpp"
 #include "search/branching.hpp"
 #include "search/constructive.hpp"
+#include "search/neighbourhood.hpp"
 #include "search/warm_start.hpp"
 
 namespace redplan::search {
@@ -318,7 +319,8 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
       offset = used;
       FirstPlanStart<cp::MissionModel> start;  // search.constructive (search/constructive.hpp)
       if (options.search.constructive && !best) start = [](const cp::MissionModel& root) { return constructiveStart(root); };
-      auto r = runEngine<cp::MissionModel>(*run.root, so, options.seed, onSolution, decisions, start);
+      auto r = runEngine<cp::MissionModel>(*run.root, so, options.seed, onSolution, decisions, start,
+                                           missionNeighbourhood(options.search));
       const auto flow = flowStats(*run.root);
       result.stats.flow.checks += flow.checks;
       result.stats.flow.lpChecks += flow.lpChecks;
@@ -404,7 +406,10 @@ SolveResult solve(const std::shared_ptr<const cp::Mission>& mission, const Plann
     SearchOptions so = options.search;
     const double used = std::chrono::duration<double>(Clock::now() - runStart).count();
     if (so.timeLimitSeconds <= 0 || used < so.timeLimitSeconds) {
-      if (so.timeLimitSeconds > 0) so.timeLimitSeconds -= used;
+      // A budget in proportion to the search it completes (at least 2 s), so that a proof the
+      // relaxation cannot give quickly does not turn a fast answer into a run to the limit.
+      const double budget = std::max(2.0, used);
+      so.timeLimitSeconds = so.timeLimitSeconds > 0 ? std::min(so.timeLimitSeconds - used, budget) : budget;
       if (so.nodeLimit > 0) so.nodeLimit = std::max<std::int64_t>(1, so.nodeLimit - static_cast<std::int64_t>(total.nodes));
       if (so.failLimit > 0) so.failLimit = std::max<std::int64_t>(1, so.failLimit - static_cast<std::int64_t>(total.fails));
       std::optional<int> below;
