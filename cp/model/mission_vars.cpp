@@ -365,7 +365,7 @@ void MissionVars::postRelaxedDelivery(Home home) {
   const int C = static_cast<int>(carriers.size());
   const int hmax = std::max(0, in.horizonMax);
   struct Delivery {
-    int location;
+    int agent, requirement, location;
     BoolVar active;
     IntVar who, x;
   };
@@ -379,7 +379,7 @@ void MissionVars::postRelaxedDelivery(Home home) {
       if (req.start || req.location == start) continue;
       BoolVar active = assigned(r, a);
       if (active.zero()) continue;
-      Delivery d{req.location, active, IntVar(home, -1, C - 1), IntVar(home, 0, hmax)};
+      Delivery d{a, r, req.location, active, IntVar(home, -1, C - 1), IntVar(home, 0, hmax)};
       rel(home, d.who, IRT_GQ, 0, Reify(active, RM_EQV));
       const long long earliest =
           static_cast<long long>(in.agent(a).releaseSeconds) + in.travelSeconds(in.agent(a).type, start, req.location);
@@ -440,6 +440,17 @@ void MissionVars::postRelaxedDelivery(Home home) {
       const int vu = std::min(crossing[static_cast<std::size_t>(v.location)][static_cast<std::size_t>(u.location)], hmax + 1);
       BoolVar same = expr(home, u.active && v.active && (u.who == v.who));
       rel(home, same >> ((u.x + uv <= v.x) || (v.x + vu <= u.x)));
+    }
+  // One agent's deliveries: it left the site of a requirement it served before the next one's
+  // site only after that requirement's end.
+  for (const auto& u : deliveries)
+    for (const auto& v : deliveries) {
+      if (u.agent != v.agent || u.location == v.location) continue;
+      const auto& first = in.requirement(u.requirement);
+      const auto& next = in.requirement(v.requirement);
+      if (in.layerOf(first.to) > in.layerOf(next.from)) continue;
+      const int go = std::min(crossing[static_cast<std::size_t>(u.location)][static_cast<std::size_t>(v.location)], hmax + 1);
+      rel(home, v.x, IRT_GQ, expr(home, layerTime(in.layerOf(first.to)) + go), Reify(expr(home, u.active && v.active), RM_IMP));
     }
   deliveryWho_ = IntVarArray(home, who);
 }
