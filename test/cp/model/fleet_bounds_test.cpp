@@ -430,14 +430,16 @@ TEST_CASE("visit routing: one carrier visits two sites in turn, two carriers in 
   REQUIRE(in1->transitLegs);
   CHECK(cp::poolHorizonFloor(*in1, pool, true) == inTurn);
   // With one leg per gap (model.transit-legs 0) its first leg ends at t2 at the earliest and its
-  // second at t3, whose time then bounds the arrival at B: the restricted floor is higher.
+  // second at t3, whose time then bounds the arrival at B. The one-leg-per-gap variant of the
+  // floor that used this cut a valid restricted plan elsewhere (cp/model/fleet_bounds.cpp,
+  // kOneLegVisits; test/search/restricted_bound_test.cpp), so the restricted floor is the free one.
   search::PlannerOptions layered;
   layered.model.transitLegs = 0;
   const auto built = cp::buildModelInstance(one, layered.model);
   REQUIRE(built.instance);
   REQUIRE_FALSE(built.instance->transitLegs);
   const long long restricted = cp::poolHorizonFloor(*built.instance, pool, true);
-  CHECK(restricted > inTurn);
+  CHECK(restricted >= inTurn);
   CHECK(cp::poolHorizonFloor(*built.instance, pool, true, true) == inTurn);
   // The solver's plan of the one-carrier mission respects it, and so does its root bound: at
   // least one payload (one can serve both sites in turn) and the carrier, 75 W, over inTurn.
