@@ -40,6 +40,61 @@ Leg* arrivingLeg(Plan& plan, const std::string& agent, const Stay& before, const
   return nullptr;
 }
 
+/// Score `plan` with the verifier; on success copy the recomputed cost and reliabilities into it.
+/// The plan's own reliabilities are not trusted while it is being changed.
+bool rescore(const Mission& mission, Plan& plan, const SemanticOptions& options) {
+  for (auto& r : plan.requirements) r.reliabilityReported = false;
+  const bool costReported = plan.costReported;
+  plan.costReported = false;
+  const auto first = verifyPlan(mission, plan, options);
+  if (!first.valid()) return false;
+  for (auto& r : plan.requirements) {
+    const auto id = mission.requirementOfFileId(r.id);
+    for (const auto& rs : first.score.requirements)
+      if (rs.requirement == id) r.reliability = rs.reliability;
+    r.reliabilityReported = true;
+  }
+  plan.costReported = costReported;
+  plan.cost.cost = first.score.cost;
+  plan.cost.sat = first.score.sat;
+  plan.cost.saf = first.score.saf;
+  plan.cost.energyKwh = first.score.energyKwh;
+  const auto report = verifyPlan(mission, plan, options);
+  if (!report.valid()) return false;
+  plan.cost.cost = report.score.cost;
+  plan.cost.sat = report.score.sat;
+  plan.cost.saf = report.score.saf;
+  plan.cost.energyKwh = report.score.energyKwh;
+  return true;
+}
+
+/// Send idle mobile agents back to their start (tidy.hpp); returns how many.
+int dropIdleAgents(const Mission& mission, Plan& plan, const SemanticOptions& options) {
+  int dropped = 0;
+  for (std::size_t i = 0; i < plan.agents.size(); ++i) {
+    const std::string name = plan.agents[i].agent;
+    bool carrier = false, carries = false;
+    for (const auto& l : plan.legs)
+      if (std::find(l.carriers.begin(), l.carriers.end(), name) != l.carriers.end()) {
+        carrier = true;
+        carries = carries || !l.carried.empty();
+      }
+    if (!carrier || carries) continue;
+    Plan candidate = plan;
+    auto& route = candidate.agents[i];
+    const std::string start = route.stays.front().location;
+    route.stays = {Stay{start, 0.0, std::nullopt}};
+    for (auto& r : candidate.requirements)
+      if (r.location != start) std::erase(r.agents, name);
+    for (auto& l : candidate.legs) std::erase(l.carriers, name);
+    std::erase_if(candidate.legs, [](const Leg& l) { return l.carriers.empty() && l.carried.empty(); });
+    if (!rescore(mission, candidate, options) || candidate.cost.cost >= plan.cost.cost - 1e-9) continue;
+    plan = std::move(candidate);
+    ++dropped;
+  }
+  return dropped;
+}
+
 }  // namespace
 
 TidyResult tidyPlan(const Mission& mission, const Plan& plan, const SemanticOptions& options) {
@@ -67,15 +122,20 @@ TidyResult tidyPlan(const Mission& mission, const Plan& plan, const SemanticOpti
     std::erase_if(p.legs, [](const Leg& l) { return l.carriers.empty() && l.carried.empty(); });
     out.removedLegs += static_cast<int>(before - p.legs.size());
   }
-  if (out.removedStays == 0) return out;
-  // Keep the tidied plan only if the verifier agrees and it costs no more than the original.
   const auto original = verifyPlan(mission, plan, options);
-  const auto tidied = verifyPlan(mission, p, options);
-  if (!tidied.valid() || (original.valid() && tidied.score.cost > original.score.cost + 1e-9)) return {plan, 0, 0};
-  p.cost.cost = tidied.score.cost;
-  p.cost.sat = tidied.score.sat;
-  p.cost.saf = tidied.score.saf;
-  p.cost.energyKwh = tidied.score.energyKwh;
+  if (out.removedStays > 0) {
+    // Keep the tidied plan only if the verifier agrees and it costs no more than the original.
+    const auto tidied = verifyPlan(mission, p, options);
+    if (!tidied.valid() || (original.valid() && tidied.score.cost > original.score.cost + 1e-9)) {
+      out = {plan, 0, 0};
+    } else {
+      p.cost.cost = tidied.score.cost;
+      p.cost.sat = tidied.score.sat;
+      p.cost.saf = tidied.score.saf;
+      p.cost.energyKwh = tidied.score.energyKwh;
+    }
+  }
+  if (original.valid()) out.idleAgents = dropIdleAgents(mission, out.plan, options);
   return out;
 }
 

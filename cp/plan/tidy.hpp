@@ -6,6 +6,11 @@
 // long as the agent carries nobody on that leg. The result is re-verified with the independent
 // verifier and kept only if it is valid and costs no more; otherwise the plan is returned as it
 // was. Stays in the middle of a route are left alone.
+// Then, mobile agent by mobile agent (plan order), one that carries nobody on any of its legs is
+// tried at its start for the whole mission, out of every requirement elsewhere: a search may keep
+// a rover busy that no requirement needs (assigned beyond a composition's need, moving for
+// nothing), and E counts every agent that takes part. Each such change is kept only if the
+// verifier accepts the plan and it costs less.
 #pragma once
 
 #include "cp/mission/mission.hpp"
@@ -19,6 +24,7 @@ struct TidyResult {
   Plan plan;                 ///< the tidied plan (or the input, if tidying did not verify)
   int removedStays = 0;      ///< stays removed
   int removedLegs = 0;       ///< legs removed because nobody was left on them
+  int idleAgents = 0;        ///< mobile agents sent back to their start (they served nothing needed)
 };
 
 /// `plan` without trailing stays that serve nothing (see the file comment).
