@@ -67,6 +67,11 @@ RelaxationProof proveByRelaxation(const std::vector<std::shared_ptr<const cp::Mo
     // branched, instead of failing only once they are all fixed.
     if (root.vars.deliveryWho().size() > 0)
       Gecode::branch(root, root.vars.deliveryWho(), Gecode::INT_VAR_NONE(), Gecode::INT_VAL_MAX());
+    // Then the times, halving their domains: a relaxed plan's times are not the earliest ones its
+    // positions allow (deliveries and release times bound them too), so trying one value after
+    // the other, as the mission's branching does, can walk a domain second by second
+    // (0_deviation-0: 609 k nodes; split: 6 421).
+    Gecode::branch(root, root.vars.times(), Gecode::INT_VAR_NONE(), Gecode::INT_VAL_SPLIT_MIN());
     postMissionBranching(root, so, seed);
     if (costBelow) Gecode::rel(root, root.cost(), Gecode::IRT_LE, *costBelow);
     if (root.status() == Gecode::SS_FAILED) continue;  // no relaxed plan in this order
