@@ -88,7 +88,11 @@ int dropIdleAgents(const Mission& mission, Plan& plan, const SemanticOptions& op
       if (r.location != start) std::erase(r.agents, name);
     for (auto& l : candidate.legs) std::erase(l.carriers, name);
     std::erase_if(candidate.legs, [](const Leg& l) { return l.carriers.empty() && l.carried.empty(); });
-    if (!rescore(mission, candidate, options) || candidate.cost.cost >= plan.cost.cost - 1e-9) continue;
+    // Only an agent nothing needs: fulfilment and safety unchanged (a redundant agent that
+    // raises SAF is the user's request, e.g. a Pareto point's SAF floor), energy lower.
+    if (!rescore(mission, candidate, options) || candidate.cost.cost >= plan.cost.cost - 1e-9 ||
+        candidate.cost.sat < plan.cost.sat - 1e-12 || candidate.cost.saf < plan.cost.saf - 1e-12)
+      continue;
     plan = std::move(candidate);
     ++dropped;
   }

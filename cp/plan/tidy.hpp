@@ -10,7 +10,7 @@
 // tried at its start for the whole mission, out of every requirement elsewhere: a search may keep
 // a rover busy that no requirement needs (assigned beyond a composition's need, moving for
 // nothing), and E counts every agent that takes part. Each such change is kept only if the
-// verifier accepts the plan and it costs less.
+// verifier accepts the plan, SAT and SAF do not fall and it costs less.
 #pragma once
 
 #include "cp/mission/mission.hpp"

@@ -45,14 +45,16 @@ TEST_SUITE("cp/plan") {
   }
 
   TEST_CASE("tidy-up: a rover that no requirement needs goes back to its start, the one needed stays") {
-    // Two SherpaTT drive 1 km to a site where one image is asked for; both are assigned (valid,
-    // beyond the need). E counts both; sending the first home verifies and costs less; the
-    // second then serves alone and is needed.
-    std::string xml = test::tinyMissionHead("idle", 2, 0, 0);
+    // Three SherpaTT: two drive 1 km to image a site, the third images the depot meanwhile. Both
+    // at the site are assigned (valid, beyond the need); SAF is the lowest R, a single rover's,
+    // either way. E counts all three; sending the first home verifies, keeps SAT and SAF and
+    // costs less; the second then serves alone and is needed; the third never moves.
+    std::string xml = test::tinyMissionHead("idle", 3, 0, 0);
     xml += "  <constants>\n    <location><id>depot</id><x>0</x><y>0</y><z>0</z></location>\n"
            "    <location><id>site</id><x>1000</x><y>0</y><z>0</z></location>\n  </constants>\n  <requirements>\n";
-    xml += test::tinyRequirement(0, "depot", "t0", "t1", {{"SherpaTT", 2}});
+    xml += test::tinyRequirement(0, "depot", "t0", "t1", {{"SherpaTT", 3}});
     xml += test::tinyRequirement(1, "site", "t2", "t3", {{"LocationImageProvider", 1}});
+    xml += test::tinyRequirement(2, "depot", "t2", "t3", {{"LocationImageProvider", 1}});
     xml += "  </requirements>\n  <constraints>\n    <temporal-constraints>\n"
            "      <lessThan lval=\"t0\" rval=\"t1\"/>\n      <lessThan lval=\"t1\" rval=\"t2\"/>\n"
            "      <lessThan lval=\"t2\" rval=\"t3\"/>\n    </temporal-constraints>\n  </constraints>\n</mission>\n";
@@ -65,6 +67,53 @@ TEST_SUITE("cp/plan") {
     plan.missionFile = "idle.xml";
     plan.costReported = false;
     plan.times = {{"t0", 0}, {"t1", 1}, {"t2", 3001}, {"t3", 3002}};
+    plan.requirements = {{0, "depot", "t0", "t1", {"SherpaTT#0", "SherpaTT#1", "SherpaTT#2"}, 0.0, true, false},
+                         {1, "site", "t2", "t3", {"SherpaTT#0", "SherpaTT#1"}, 0.0, true, false},
+                         {2, "depot", "t2", "t3", {"SherpaTT#2"}, 0.0, true, false}};
+    const std::string sherpa = "http://www.rock-robotics.org/2014/01/om-schema#SherpaTT";
+    for (const char* a : {"SherpaTT#0", "SherpaTT#1"})
+      plan.agents.push_back({a, sherpa, {{"depot", 0.0, 1.0}, {"site", 3001.0, std::nullopt}}});
+    plan.agents.push_back({"SherpaTT#2", sherpa, {{"depot", 0.0, std::nullopt}}});
+    plan.legs = {{"depot", "site", 1.0, 3001.0, {"SherpaTT#0"}, {}}, {"depot", "site", 1.0, 3001.0, {"SherpaTT#1"}, {}}};
+    const auto before = verifyPlan(*loaded.mission, plan, plan.options);
+    INFO(test::violationText(before));
+    REQUIRE(before.valid());
+    plan.cost.cost = before.score.cost;
+    plan.cost.sat = before.score.sat;
+    plan.cost.saf = before.score.saf;
+
+    const auto tidied = tidyPlan(*loaded.mission, plan, plan.options);
+    CHECK(tidied.idleAgents == 1);
+    const auto after = verifyPlan(*loaded.mission, tidied.plan, plan.options);
+    CHECK(after.valid());
+    CHECK(after.score.cost < before.score.cost - 1e-6);
+    CHECK(after.score.saf == doctest::Approx(before.score.saf).epsilon(1e-12));
+    CHECK(after.score.energyKwh == doctest::Approx(before.score.energyKwh * 2 / 3).epsilon(1e-9));
+    CHECK(tidied.plan.cost.cost == doctest::Approx(after.score.cost).epsilon(1e-12));
+    REQUIRE(tidied.plan.agents.size() == 3);
+    CHECK(tidied.plan.agents[0].stays.size() == 1);  // SherpaTT#0 at the depot throughout
+    CHECK(tidied.plan.agents[1].stays.size() == 2);  // SherpaTT#1 still images the site
+    CHECK(tidied.plan.legs.size() == 1);
+  }
+
+  TEST_CASE("tidy-up: a redundant rover that raises SAF stays") {
+    // One image at the site, two rovers assigned: the second one's redundancy is SAF itself.
+    std::string xml = test::tinyMissionHead("redundant", 2, 0, 0);
+    xml += "  <constants>\n    <location><id>depot</id><x>0</x><y>0</y><z>0</z></location>\n"
+           "    <location><id>site</id><x>1000</x><y>0</y><z>0</z></location>\n  </constants>\n  <requirements>\n";
+    xml += test::tinyRequirement(0, "depot", "t0", "t1", {{"SherpaTT", 2}});
+    xml += test::tinyRequirement(1, "site", "t2", "t3", {{"LocationImageProvider", 1}});
+    xml += "  </requirements>\n  <constraints>\n    <temporal-constraints>\n"
+           "      <lessThan lval=\"t0\" rval=\"t1\"/>\n      <lessThan lval=\"t1\" rval=\"t2\"/>\n"
+           "      <lessThan lval=\"t2\" rval=\"t3\"/>\n    </temporal-constraints>\n  </constraints>\n</mission>\n";
+    LoadOptions load;
+    load.catalog = orgmodel::Catalog::fromEnvironment();
+    const auto loaded = loadMissionText(xml, "redundant.xml", load);
+    REQUIRE(loaded.mission);
+    Plan plan;
+    plan.missionFile = "redundant.xml";
+    plan.costReported = false;
+    plan.times = {{"t0", 0}, {"t1", 1}, {"t2", 3001}, {"t3", 3002}};
     plan.requirements = {{0, "depot", "t0", "t1", {"SherpaTT#0", "SherpaTT#1"}, 0.0, true, false},
                          {1, "site", "t2", "t3", {"SherpaTT#0", "SherpaTT#1"}, 0.0, true, false}};
     for (const char* a : {"SherpaTT#0", "SherpaTT#1"})
@@ -72,21 +121,13 @@ TEST_SUITE("cp/plan") {
                              {{"depot", 0.0, 1.0}, {"site", 3001.0, std::nullopt}}});
     plan.legs = {{"depot", "site", 1.0, 3001.0, {"SherpaTT#0"}, {}}, {"depot", "site", 1.0, 3001.0, {"SherpaTT#1"}, {}}};
     const auto before = verifyPlan(*loaded.mission, plan, plan.options);
-    INFO(test::violationText(before));
     REQUIRE(before.valid());
     plan.cost.cost = before.score.cost;
-
+    plan.cost.sat = before.score.sat;
+    plan.cost.saf = before.score.saf;
     const auto tidied = tidyPlan(*loaded.mission, plan, plan.options);
-    CHECK(tidied.idleAgents == 1);
-    const auto after = verifyPlan(*loaded.mission, tidied.plan, plan.options);
-    CHECK(after.valid());
-    CHECK(after.score.cost < before.score.cost - 1e-6);
-    CHECK(after.score.energyKwh == doctest::Approx(before.score.energyKwh / 2).epsilon(1e-9));
-    CHECK(tidied.plan.cost.cost == doctest::Approx(after.score.cost).epsilon(1e-12));
-    REQUIRE(tidied.plan.agents.size() == 2);
-    CHECK(tidied.plan.agents[0].stays.size() == 1);  // SherpaTT#0 at the depot throughout
-    CHECK(tidied.plan.agents[1].stays.size() == 2);  // SherpaTT#1 still images the site
-    CHECK(tidied.plan.legs.size() == 1);
+    CHECK(tidied.idleAgents == 0);
+    CHECK(tidied.plan.legs.size() == 2);
   }
 
   TEST_CASE("tidy-up: a move that carries an agent to its task is kept") {
