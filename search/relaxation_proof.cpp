@@ -46,18 +46,18 @@ RelaxationProof proveByRelaxation(const std::vector<std::shared_ptr<const cp::Mo
     relaxed.push_back(std::move(r));
   }
   const auto start = Clock::now();
+  auto finish = [&](RelaxationOutcome outcome) {
+    out.outcome = outcome;
+    out.stats.elapsedSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return out;
+  };
   for (const auto& in : relaxed) {
     cp::MissionModel root(in);
     SearchOptions so = limits;
     so.strategy = Strategy::Dfs;  // any plan below the cutoff refutes; none, exhausted, proves
-    so.constructive = false;
-    so.warmStartFile.clear();
     if (limits.timeLimitSeconds > 0) {
       const double left = limits.timeLimitSeconds - std::chrono::duration<double>(Clock::now() - start).count();
-      if (left <= 0) {
-        out.outcome = RelaxationOutcome::LimitReached;
-        return out;
-      }
+      if (left <= 0) return finish(RelaxationOutcome::LimitReached);
       so.timeLimitSeconds = left;
     }
     if (so.nodeLimit > 0) so.nodeLimit = std::max<std::int64_t>(1, so.nodeLimit - static_cast<std::int64_t>(out.stats.nodes));
@@ -80,20 +80,10 @@ RelaxationProof proveByRelaxation(const std::vector<std::shared_ptr<const cp::Mo
     out.stats.fails += r.stats.fails;
     out.stats.propagations += r.stats.propagations;
     out.stats.depth = std::max(out.stats.depth, r.stats.depth);
-    if (r.best) {
-      out.outcome = RelaxationOutcome::Refuted;
-      out.stats.elapsedSeconds = std::chrono::duration<double>(Clock::now() - start).count();
-      return out;
-    }
-    if (r.outcome != EngineOutcome::Complete) {
-      out.outcome = RelaxationOutcome::LimitReached;
-      out.stats.elapsedSeconds = std::chrono::duration<double>(Clock::now() - start).count();
-      return out;
-    }
+    if (r.best) return finish(RelaxationOutcome::Refuted);
+    if (r.outcome != EngineOutcome::Complete) return finish(RelaxationOutcome::LimitReached);
   }
-  out.outcome = RelaxationOutcome::Proved;
-  out.stats.elapsedSeconds = std::chrono::duration<double>(Clock::now() - start).count();
-  return out;
+  return finish(RelaxationOutcome::Proved);
 }
 
 }  // namespace redplan::search

@@ -6,7 +6,6 @@
 #include "cp/model/mission_vars.hpp"
 
 #include <algorithm>
-#include <optional>
 #include <cmath>
 #include <stdexcept>
 
@@ -59,6 +58,7 @@ MissionVars MissionVars::post(Home home, std::shared_ptr<const ModelInstance> in
   v.postLegTiming(home);
   v.postOccupancy(home);
   v.postUsed(home);
+  v.postRelaxation(home);
   v.postTransportFlow(home);
   v.postModelConstraints(home);
   if (in.options.symmetryBreaking) v.postSymmetryBreaking(home);
@@ -316,23 +316,28 @@ void MissionVars::postUsed(Home home) {
     if (reasons.size() == 0) rel(home, used_[a], IRT_EQ, 0);
     else rel(home, BOT_OR, reasons, used_[a]);
   }
-  // Carry-free relaxation (relaxation.hpp): an agent that moves there on its own is carried in
-  // the mission, by a carrier that then takes part.
-  if (std::none_of(in.types.begin(), in.types.end(), [](const ModelAgentType& t) { return t.relaxedCarried; })) return;
-  BoolVarArgs carriers;
+}
+
+// The carry-free relaxation's facts about carrying (relaxation.hpp; docs/design/model.md, "Proof
+// by relaxation"); nothing for an instance of the mission itself.
+void MissionVars::postRelaxation(Home home) {
+  const auto& in = *instance_;
+  std::vector<int> carriers;  // the mission's carriers (a relaxed type keeps its capacity to say so)
   for (int a = 0; a < in.agentCount(); ++a)
-    if (in.isMobile(a) && !in.typeOf(a).relaxedCarried && in.typeOf(a).capacity > 0) carriers << used_[a];
-  if (carriers.size() == 0) return;
-  std::optional<BoolVar> anyCarrier;
+    if (in.isMobile(a) && !in.typeOf(a).relaxedCarried && in.typeOf(a).capacity > 0) carriers.push_back(a);
+  if (carriers.empty() ||
+      std::none_of(in.types.begin(), in.types.end(), [](const ModelAgentType& t) { return t.relaxedCarried; }))
+    return;
+  // An agent that moves there on its own is carried in the mission, by a carrier that then takes part.
+  BoolVarArgs carrierUsed;
+  for (int c : carriers) carrierUsed << used_[c];
+  BoolVar anyCarrier(home, 0, 1);
+  rel(home, BOT_OR, carrierUsed, anyCarrier);
   for (int a = 0; a < in.agentCount(); ++a) {
     if (!in.typeOf(a).relaxedCarried) continue;
-    if (!anyCarrier) {
-      anyCarrier = BoolVar(home, 0, 1);
-      rel(home, BOT_OR, carriers, *anyCarrier);
-    }
-    for (int k = 0; k + 1 < in.layerCount(); ++k) rel(home, expr(home, position(a, k) != position(a, k + 1)) >> *anyCarrier);
+    for (int k = 0; k + 1 < in.layerCount(); ++k) rel(home, expr(home, position(a, k) != position(a, k + 1)) >> anyCarrier);
   }
-  postRelaxedDelivery(home);
+  postRelaxedDelivery(home, carriers);
   // The lemma "no cargo" that makes the relaxation's layered model exact puts every agent at its
   // start or at requirement sites only (direct legs between the requirements it serves; a carrier
   // kept taking part makes one leg to a site it delivered to): other locations need no search.
@@ -356,12 +361,8 @@ void MissionVars::postUsed(Home home) {
 // `deliveryWho` (-1: no delivery) is branched by the relaxation proof; the times x are only
 // propagated, so a relaxed plan found may leave them open (it then refutes nothing it should
 // not: only an exhausted search proves; docs/design/model.md, "Proof by relaxation").
-void MissionVars::postRelaxedDelivery(Home home) {
+void MissionVars::postRelaxedDelivery(Home home, const std::vector<int>& carriers) {
   const auto& in = *instance_;
-  std::vector<int> carriers;
-  for (int a = 0; a < in.agentCount(); ++a)
-    if (in.isMobile(a) && !in.typeOf(a).relaxedCarried && in.typeOf(a).capacity > 0) carriers.push_back(a);
-  if (carriers.empty()) return;
   const int C = static_cast<int>(carriers.size());
   const int hmax = std::max(0, in.horizonMax);
   struct Delivery {

@@ -122,7 +122,8 @@ class MissionVars {
   void postLegTiming(Gecode::Home home);
   void postOccupancy(Gecode::Home home);
   void postUsed(Gecode::Home home);
-  void postRelaxedDelivery(Gecode::Home home);
+  void postRelaxation(Gecode::Home home);
+  void postRelaxedDelivery(Gecode::Home home, const std::vector<int>& carriers);
   void postTransportFlow(Gecode::Home home);  // cp/model/transport_flow_model.cpp
   void postModelConstraints(Gecode::Home home);
   void postSymmetryBreaking(Gecode::Home home);

@@ -40,31 +40,30 @@ Leg* arrivingLeg(Plan& plan, const std::string& agent, const Stay& before, const
   return nullptr;
 }
 
-/// Score `plan` with the verifier; on success copy the recomputed cost and reliabilities into it.
-/// The plan's own reliabilities are not trusted while it is being changed.
+/// The plan's cost block from a verified score.
+void takeScore(Plan& plan, const ScoreBreakdown& score) {
+  plan.cost.cost = score.cost;
+  plan.cost.sat = score.sat;
+  plan.cost.saf = score.saf;
+  plan.cost.energyKwh = score.energyKwh;
+}
+
+/// Verify a changed `plan` and write the verifier's own reliabilities and cost into it (the
+/// plan's stated ones are not checked: they belong to the plan before the change).
 bool rescore(const Mission& mission, Plan& plan, const SemanticOptions& options) {
   for (auto& r : plan.requirements) r.reliabilityReported = false;
   const bool costReported = plan.costReported;
   plan.costReported = false;
-  const auto first = verifyPlan(mission, plan, options);
-  if (!first.valid()) return false;
+  const auto report = verifyPlan(mission, plan, options);
+  plan.costReported = costReported;
+  if (!report.valid()) return false;
   for (auto& r : plan.requirements) {
     const auto id = mission.requirementOfFileId(r.id);
-    for (const auto& rs : first.score.requirements)
+    for (const auto& rs : report.score.requirements)
       if (rs.requirement == id) r.reliability = rs.reliability;
     r.reliabilityReported = true;
   }
-  plan.costReported = costReported;
-  plan.cost.cost = first.score.cost;
-  plan.cost.sat = first.score.sat;
-  plan.cost.saf = first.score.saf;
-  plan.cost.energyKwh = first.score.energyKwh;
-  const auto report = verifyPlan(mission, plan, options);
-  if (!report.valid()) return false;
-  plan.cost.cost = report.score.cost;
-  plan.cost.sat = report.score.sat;
-  plan.cost.saf = report.score.saf;
-  plan.cost.energyKwh = report.score.energyKwh;
+  takeScore(plan, report.score);
   return true;
 }
 
@@ -130,15 +129,10 @@ TidyResult tidyPlan(const Mission& mission, const Plan& plan, const SemanticOpti
   if (out.removedStays > 0) {
     // Keep the tidied plan only if the verifier agrees and it costs no more than the original.
     const auto tidied = verifyPlan(mission, p, options);
-    if (!tidied.valid() || (original.valid() && tidied.score.cost > original.score.cost + 1e-9)) {
-      out = {plan, 0, 0};
-    } else {
-      p.cost.cost = tidied.score.cost;
-      p.cost.sat = tidied.score.sat;
-      p.cost.saf = tidied.score.saf;
-      p.cost.energyKwh = tidied.score.energyKwh;
-    }
+    if (!tidied.valid() || (original.valid() && tidied.score.cost > original.score.cost + 1e-9)) out = {plan, 0, 0};
+    else takeScore(p, tidied.score);
   }
+  // The idle-rover step compares with the plan's cost block: only for a valid plan.
   if (original.valid()) out.idleAgents = dropIdleAgents(mission, out.plan, options);
   return out;
 }

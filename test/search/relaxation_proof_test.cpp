@@ -74,9 +74,9 @@ void check(const std::string& xml, const std::string& name, Counts& counts) {
   const auto reference = enumerator.run();
   REQUIRE(reference.complete);
   ++counts.missions;
-  INFO("solve: ", std::string(search::toString(solved.status)), " relaxation ", solved.stats.relaxation, " ",
+  INFO("solve: ", std::string(search::toString(solved.status)), " cost ",
+       solved.best ? fmt::format("{:.6f}", solved.best->cost.cost) : "none", " relaxation ", solved.stats.relaxation, " ",
        solved.stats.relaxationDetail, "; exhaustive ", reference.optimum ? fmt::format("{:.6f}", *reference.optimum) : "none");
-  if (solved.best) INFO("solver cost ", solved.best->cost.cost);
   // End to end: an exact status is the exhaustive answer.
   if (solved.status == search::SolveStatus::Optimal) {
     REQUIRE(solved.best);

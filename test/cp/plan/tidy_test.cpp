@@ -3,6 +3,8 @@
 // that move, still verifies and costs the same; a move that carries a payload to its task stays.
 #include <doctest/doctest.h>
 
+#include <fmt/format.h>
+
 #include "cp/mission/mission_reader.hpp"
 #include "cp/plan/plan_json.hpp"
 #include "cp/plan/plan_loading.hpp"
@@ -18,6 +20,53 @@ using namespace redplan::cp;
 namespace {
 std::shared_ptr<const Mission> loadRoverMission() { return test::loadTinyMission("one-rover-one-payload"); }
 Plan loadRoverPlan() { return test::loadTinyPlan("one-rover-one-payload"); }
+
+/// `sherpas` SherpaTT at a depot; an image is asked for at a site 1 km away on [t2, t3] and, with
+/// `depotImage`, one at the depot at the same time.
+std::shared_ptr<const Mission> imagingMission(int sherpas, bool depotImage) {
+  std::string xml = test::tinyMissionHead("imaging", sherpas, 0, 0);
+  xml += "  <constants>\n    <location><id>depot</id><x>0</x><y>0</y><z>0</z></location>\n"
+         "    <location><id>site</id><x>1000</x><y>0</y><z>0</z></location>\n  </constants>\n  <requirements>\n";
+  xml += test::tinyRequirement(0, "depot", "t0", "t1", {{"SherpaTT", sherpas}});
+  xml += test::tinyRequirement(1, "site", "t2", "t3", {{"LocationImageProvider", 1}});
+  if (depotImage) xml += test::tinyRequirement(2, "depot", "t2", "t3", {{"LocationImageProvider", 1}});
+  xml += "  </requirements>\n  <constraints>\n    <temporal-constraints>\n"
+         "      <lessThan lval=\"t0\" rval=\"t1\"/>\n      <lessThan lval=\"t1\" rval=\"t2\"/>\n"
+         "      <lessThan lval=\"t2\" rval=\"t3\"/>\n    </temporal-constraints>\n  </constraints>\n</mission>\n";
+  LoadOptions load;
+  load.catalog = orgmodel::Catalog::fromEnvironment();
+  auto loaded = loadMissionText(xml, "imaging.xml", load);
+  INFO(loaded.diagnostics.format());
+  REQUIRE(loaded.mission);
+  return loaded.mission;
+}
+
+/// A plan of imagingMission: SherpaTT#0 and #1 drive to the site and are both assigned there;
+/// a third rover, if any, images the depot. Its cost block is the verifier's.
+Plan imagingPlan(const Mission& mission, int sherpas) {
+  Plan plan;
+  plan.missionFile = "imaging.xml";
+  plan.costReported = false;
+  plan.times = {{"t0", 0}, {"t1", 1}, {"t2", 3001}, {"t3", 3002}};
+  std::vector<std::string> all;
+  for (int i = 0; i < sherpas; ++i) all.push_back(fmt::format("SherpaTT#{}", i));
+  plan.requirements = {{0, "depot", "t0", "t1", all, 0.0, true, false},
+                       {1, "site", "t2", "t3", {"SherpaTT#0", "SherpaTT#1"}, 0.0, true, false}};
+  if (sherpas > 2) plan.requirements.push_back({2, "depot", "t2", "t3", {"SherpaTT#2"}, 0.0, true, false});
+  const std::string type = "http://www.rock-robotics.org/2014/01/om-schema#SherpaTT";
+  for (int i = 0; i < sherpas; ++i) {
+    if (i < 2) plan.agents.push_back({all[static_cast<std::size_t>(i)], type, {{"depot", 0.0, 1.0}, {"site", 3001.0, std::nullopt}}});
+    else plan.agents.push_back({all[static_cast<std::size_t>(i)], type, {{"depot", 0.0, std::nullopt}}});
+  }
+  plan.legs = {{"depot", "site", 1.0, 3001.0, {"SherpaTT#0"}, {}}, {"depot", "site", 1.0, 3001.0, {"SherpaTT#1"}, {}}};
+  const auto report = verifyPlan(mission, plan, plan.options);
+  INFO(test::violationText(report));
+  REQUIRE(report.valid());
+  plan.cost.cost = report.score.cost;
+  plan.cost.sat = report.score.sat;
+  plan.cost.saf = report.score.saf;
+  return plan;
+}
 }  // namespace
 
 TEST_SUITE("cp/plan") {
@@ -49,42 +98,12 @@ TEST_SUITE("cp/plan") {
     // at the site are assigned (valid, beyond the need); SAF is the lowest R, a single rover's,
     // either way. E counts all three; sending the first home verifies, keeps SAT and SAF and
     // costs less; the second then serves alone and is needed; the third never moves.
-    std::string xml = test::tinyMissionHead("idle", 3, 0, 0);
-    xml += "  <constants>\n    <location><id>depot</id><x>0</x><y>0</y><z>0</z></location>\n"
-           "    <location><id>site</id><x>1000</x><y>0</y><z>0</z></location>\n  </constants>\n  <requirements>\n";
-    xml += test::tinyRequirement(0, "depot", "t0", "t1", {{"SherpaTT", 3}});
-    xml += test::tinyRequirement(1, "site", "t2", "t3", {{"LocationImageProvider", 1}});
-    xml += test::tinyRequirement(2, "depot", "t2", "t3", {{"LocationImageProvider", 1}});
-    xml += "  </requirements>\n  <constraints>\n    <temporal-constraints>\n"
-           "      <lessThan lval=\"t0\" rval=\"t1\"/>\n      <lessThan lval=\"t1\" rval=\"t2\"/>\n"
-           "      <lessThan lval=\"t2\" rval=\"t3\"/>\n    </temporal-constraints>\n  </constraints>\n</mission>\n";
-    LoadOptions load;
-    load.catalog = orgmodel::Catalog::fromEnvironment();
-    const auto loaded = loadMissionText(xml, "idle.xml", load);
-    INFO(loaded.diagnostics.format());
-    REQUIRE(loaded.mission);
-    Plan plan;
-    plan.missionFile = "idle.xml";
-    plan.costReported = false;
-    plan.times = {{"t0", 0}, {"t1", 1}, {"t2", 3001}, {"t3", 3002}};
-    plan.requirements = {{0, "depot", "t0", "t1", {"SherpaTT#0", "SherpaTT#1", "SherpaTT#2"}, 0.0, true, false},
-                         {1, "site", "t2", "t3", {"SherpaTT#0", "SherpaTT#1"}, 0.0, true, false},
-                         {2, "depot", "t2", "t3", {"SherpaTT#2"}, 0.0, true, false}};
-    const std::string sherpa = "http://www.rock-robotics.org/2014/01/om-schema#SherpaTT";
-    for (const char* a : {"SherpaTT#0", "SherpaTT#1"})
-      plan.agents.push_back({a, sherpa, {{"depot", 0.0, 1.0}, {"site", 3001.0, std::nullopt}}});
-    plan.agents.push_back({"SherpaTT#2", sherpa, {{"depot", 0.0, std::nullopt}}});
-    plan.legs = {{"depot", "site", 1.0, 3001.0, {"SherpaTT#0"}, {}}, {"depot", "site", 1.0, 3001.0, {"SherpaTT#1"}, {}}};
-    const auto before = verifyPlan(*loaded.mission, plan, plan.options);
-    INFO(test::violationText(before));
-    REQUIRE(before.valid());
-    plan.cost.cost = before.score.cost;
-    plan.cost.sat = before.score.sat;
-    plan.cost.saf = before.score.saf;
-
-    const auto tidied = tidyPlan(*loaded.mission, plan, plan.options);
+    const auto mission = imagingMission(3, true);
+    const Plan plan = imagingPlan(*mission, 3);
+    const auto before = verifyPlan(*mission, plan, plan.options);
+    const auto tidied = tidyPlan(*mission, plan, plan.options);
     CHECK(tidied.idleAgents == 1);
-    const auto after = verifyPlan(*loaded.mission, tidied.plan, plan.options);
+    const auto after = verifyPlan(*mission, tidied.plan, plan.options);
     CHECK(after.valid());
     CHECK(after.score.cost < before.score.cost - 1e-6);
     CHECK(after.score.saf == doctest::Approx(before.score.saf).epsilon(1e-12));
@@ -98,34 +117,9 @@ TEST_SUITE("cp/plan") {
 
   TEST_CASE("tidy-up: a redundant rover that raises SAF stays") {
     // One image at the site, two rovers assigned: the second one's redundancy is SAF itself.
-    std::string xml = test::tinyMissionHead("redundant", 2, 0, 0);
-    xml += "  <constants>\n    <location><id>depot</id><x>0</x><y>0</y><z>0</z></location>\n"
-           "    <location><id>site</id><x>1000</x><y>0</y><z>0</z></location>\n  </constants>\n  <requirements>\n";
-    xml += test::tinyRequirement(0, "depot", "t0", "t1", {{"SherpaTT", 2}});
-    xml += test::tinyRequirement(1, "site", "t2", "t3", {{"LocationImageProvider", 1}});
-    xml += "  </requirements>\n  <constraints>\n    <temporal-constraints>\n"
-           "      <lessThan lval=\"t0\" rval=\"t1\"/>\n      <lessThan lval=\"t1\" rval=\"t2\"/>\n"
-           "      <lessThan lval=\"t2\" rval=\"t3\"/>\n    </temporal-constraints>\n  </constraints>\n</mission>\n";
-    LoadOptions load;
-    load.catalog = orgmodel::Catalog::fromEnvironment();
-    const auto loaded = loadMissionText(xml, "redundant.xml", load);
-    REQUIRE(loaded.mission);
-    Plan plan;
-    plan.missionFile = "redundant.xml";
-    plan.costReported = false;
-    plan.times = {{"t0", 0}, {"t1", 1}, {"t2", 3001}, {"t3", 3002}};
-    plan.requirements = {{0, "depot", "t0", "t1", {"SherpaTT#0", "SherpaTT#1"}, 0.0, true, false},
-                         {1, "site", "t2", "t3", {"SherpaTT#0", "SherpaTT#1"}, 0.0, true, false}};
-    for (const char* a : {"SherpaTT#0", "SherpaTT#1"})
-      plan.agents.push_back({a, "http://www.rock-robotics.org/2014/01/om-schema#SherpaTT",
-                             {{"depot", 0.0, 1.0}, {"site", 3001.0, std::nullopt}}});
-    plan.legs = {{"depot", "site", 1.0, 3001.0, {"SherpaTT#0"}, {}}, {"depot", "site", 1.0, 3001.0, {"SherpaTT#1"}, {}}};
-    const auto before = verifyPlan(*loaded.mission, plan, plan.options);
-    REQUIRE(before.valid());
-    plan.cost.cost = before.score.cost;
-    plan.cost.sat = before.score.sat;
-    plan.cost.saf = before.score.saf;
-    const auto tidied = tidyPlan(*loaded.mission, plan, plan.options);
+    const auto mission = imagingMission(2, false);
+    const Plan plan = imagingPlan(*mission, 2);
+    const auto tidied = tidyPlan(*mission, plan, plan.options);
     CHECK(tidied.idleAgents == 0);
     CHECK(tidied.plan.legs.size() == 2);
   }
