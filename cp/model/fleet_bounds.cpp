@@ -40,8 +40,8 @@ std::vector<const std::vector<int>*> fitting(const ModelRequirement& q, const st
 long long routedHorizon(const ModelInstance& in, const std::vector<int>& pool,
                         const std::vector<std::vector<const std::vector<int>*>>& fit, const TimeFloors& floors,
                         const std::vector<std::vector<int>>& closure, long long& budget,
-                        std::map<std::vector<long long>, long long>* memo, bool oneLegPerGap) {
-  const VisitRouting routing{pool, floors.earliest, floors.tail, floors.earliest.back(), &closure, oneLegPerGap};
+                        std::map<std::vector<long long>, long long>* memo) {
+  const VisitRouting routing{pool, floors.earliest, floors.tail, floors.earliest.back(), &closure};
   return visitHorizonFloor(in, carrierVisits(in, fit, floors.duration), routing, budget, 10, memo);
 }
 
@@ -364,14 +364,7 @@ TimeFloors timeFloors(const ModelInstance& in, const std::vector<SharedTravel>& 
   return out;
 }
 
-// The one-leg-per-gap variant of the carrier-visit floor (visit_bounds.hpp, oneLegPerGap) cut a
-// valid restricted plan: two-sites-two-payloads with model.transit-legs 0 ended
-// optimal-under-restriction at -109.700000 where the restricted optimum is -109.747990 (found by
-// fzn_export; test/search/restricted_bound_test.cpp). Until its argument is mended the
-// restriction-free floor, which holds for every plan, is used for restricted instances too.
-constexpr bool kOneLegVisits = false;
-
-long long poolHorizonFloor(const ModelInstance& in, const std::vector<int>& pool, bool visits, bool restrictionFree) {
+long long poolHorizonFloor(const ModelInstance& in, const std::vector<int>& pool, bool visits) {
   long long budget = 20'000'000, routeBudget = 400'000'000;
   std::vector<std::vector<const std::vector<int>*>> fit;
   for (const auto& q : in.requirements) {
@@ -383,10 +376,10 @@ long long poolHorizonFloor(const ModelInstance& in, const std::vector<int>& pool
   const auto floors = timeFloors(in, sharedTravel(in, pool, budget), layerFacts);
   if (!floors.feasible) return static_cast<long long>(in.horizonMax) + 1;
   if (!visits) return floors.earliest.back();
-  return routedHorizon(in, pool, fit, floors, travelClosureSeconds(in), routeBudget, nullptr, kOneLegVisits && !restrictionFree && !in.transitLegs);
+  return routedHorizon(in, pool, fit, floors, travelClosureSeconds(in), routeBudget, nullptr);
 }
 
-FleetProfileTable fleetProfileTable(const ModelInstance& in, int maxEntries, bool restrictionFree) {
+FleetProfileTable fleetProfileTable(const ModelInstance& in, int maxEntries) {
   FleetProfileTable table;
   if (!profileApplies(in)) return table;
   const auto all = in.agentsPerType();
@@ -473,8 +466,7 @@ FleetProfileTable fleetProfileTable(const ModelInstance& in, int maxEntries, boo
     const auto floors = timeFloors(in, sharedTravel(in, pool, budget), layerFacts);
     if (!floors.feasible) continue;
     // The used mobile agents make every carrier visit (cp/model/visit_bounds.hpp).
-    const long long horizon =
-        routedHorizon(in, pool, fit, floors, closure, routeBudget, &routeMemo, kOneLegVisits && !restrictionFree && !in.transitLegs);
+    const long long horizon = routedHorizon(in, pool, fit, floors, closure, routeBudget, &routeMemo);
     if (horizon > in.horizonMax) continue;
     // SAF ceiling: per requirement its best fitting composition with every count at its cap.
     double saf = 1.0;

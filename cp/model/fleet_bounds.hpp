@@ -88,11 +88,8 @@ struct TimeFloors {
 /// are served by used agents): the time floors' horizon (shared and occupancy travel with this
 /// pool) and, with `visits`, the carrier-visit routing floor (cp/model/visit_bounds.hpp);
 /// horizonMax + 1 when no such plan fits the horizon cap. What fleetProfileTable uses per vector.
-/// Without legs across layers (ModelInstance::transitLegs) the routing also uses the model's
-/// one-leg-per-gap restriction, unless `restrictionFree` (then it holds for every plan whose times
-/// follow the layer order).
-[[nodiscard]] long long poolHorizonFloor(const ModelInstance& in, const std::vector<int>& pool, bool visits,
-                                         bool restrictionFree = false);
+/// It holds for every plan whose times follow the layer order, whatever its legs.
+[[nodiscard]] long long poolHorizonFloor(const ModelInstance& in, const std::vector<int>& pool, bool visits);
 
 /// The fleet profile: the mobile types enumerated (those with agents) and one entry per used-count
 /// vector that is not impossible. Empty `types` and entries when it does not apply (allow-partial,
@@ -101,9 +98,7 @@ struct FleetProfileTable {
   std::vector<int> types;
   propagators::FleetProfileData data;
 };
-/// The routing floor is restricted as in poolHorizonFloor unless `restrictionFree`.
-[[nodiscard]] FleetProfileTable fleetProfileTable(const ModelInstance& in, int maxEntries = 4096,
-                                                  bool restrictionFree = false);
+[[nodiscard]] FleetProfileTable fleetProfileTable(const ModelInstance& in, int maxEntries = 4096);
 
 /// The scaled energy term's factor: e = floor(scale * P_used [W] * H [s]).
 [[nodiscard]] double energyScale(const ModelInstance& in);

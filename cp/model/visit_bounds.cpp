@@ -165,17 +165,12 @@ long long visitHorizonFloor(const ModelInstance& in, std::vector<CarrierVisit> v
   std::vector<long long> key;
   if (memo) {
     key.push_back(lo);
-    key.push_back(r.oneLegPerGap ? 1 : 0);
     for (const auto& c : classes) key.insert(key.end(), {c.type, c.start, c.count, c.hold});
     key.push_back(-1);
     for (const auto& v : visits) {
       key.insert(key.end(), {v.location, v.layer, v.untilLayer, v.stay, tailOf(v.layer), r.earliest[static_cast<std::size_t>(v.layer)],
                              v.untilLayer < 0 ? 0 : r.earliest[static_cast<std::size_t>(v.untilLayer)]});
       for (char t : v.types) key.push_back(t);
-    }
-    if (r.oneLegPerGap) {
-      key.insert(key.end(), r.earliest.begin(), r.earliest.end());
-      key.insert(key.end(), r.tail.begin(), r.tail.end());
     }
     if (auto it = memo->find(key); it != memo->end()) return it->second;
   }
@@ -191,7 +186,6 @@ long long visitHorizonFloor(const ModelInstance& in, std::vector<CarrierVisit> v
     return std::max(std::max(x, r.earliest[static_cast<std::size_t>(v.layer)]) + v.stay, r.earliest[static_cast<std::size_t>(v.untilLayer)]);
   };
   std::vector<long long> arrive(S * static_cast<std::size_t>(V)), leave(S * static_cast<std::size_t>(V));
-  std::vector<int> legEnd(S * static_cast<std::size_t>(V));  // layer the last leg ends at (one leg per gap)
   std::vector<char> feas(S), reach(S), next(S);
   // Whether the classes' agents can make every visit by its deadline T - tail.
   auto coverable = [&](long long target) {
@@ -204,22 +198,17 @@ long long visitHorizonFloor(const ModelInstance& in, std::vector<CarrierVisit> v
       // each the least over the orders (optimistic together: a relaxation).
       std::fill(arrive.begin(), arrive.end(), kInf);
       std::fill(leave.begin(), leave.end(), kInf);
-      std::fill(legEnd.begin(), legEnd.end(), INT_MAX);
       std::fill(feas.begin(), feas.end(), 0);
       feas[0] = 1;
       for (int v = 0; v < V; ++v) {
         const auto& to = visits[static_cast<std::size_t>(v)];
         if (!eligible(to, c)) continue;
         const bool moves = c.start != to.location;
-        // One leg per gap: the first leg ends after the start hold's layer at the earliest.
-        const int j = moves && r.oneLegPerGap ? c.hold + 1 : 0;
-        if (j > to.layer) continue;
         const long long x = (moves ? r.earliest[static_cast<std::size_t>(c.hold)] : 0) + travel(c.type, c.start, to.location);
-        if (x > deadline[static_cast<std::size_t>(v)] || (j > 0 && x > target - tailOf(j))) continue;
+        if (x > deadline[static_cast<std::size_t>(v)]) continue;
         const std::size_t at = (std::size_t{1} << v) * static_cast<std::size_t>(V) + static_cast<std::size_t>(v);
         arrive[at] = x;
         leave[at] = freeAt(to, x);
-        legEnd[at] = j;
       }
       for (std::size_t m = 1; m < S; ++m)
         for (int v = 0; v < V; ++v) {
@@ -240,26 +229,12 @@ long long visitHorizonFloor(const ModelInstance& in, std::vector<CarrierVisit> v
             }
             if (!ok) continue;
             const bool same = from.location == to.location;
-            long long x = same ? arrive[at] : leave[at] + travel(c.type, from.location, to.location);
-            int j = legEnd[at];
-            if (!same && r.oneLegPerGap) {
-              // A new leg: in a later gap than the last one and than any hold here, ending by
-              // the visit's layer, and the agent is there by tau of the layer it ends at.
-              j += 1;
-              for (int u = 0; u < V; ++u) {
-                const auto& held = visits[static_cast<std::size_t>(u)];
-                if ((m >> u & 1) && held.untilLayer >= 0 && held.location == from.location) j = std::max(j, held.untilLayer + 1);
-              }
-              if (j > to.layer) continue;
-              x = std::max(leave[at], r.earliest[static_cast<std::size_t>(j - 1)]) + travel(c.type, from.location, to.location);
-              if (x > target - tailOf(j)) continue;
-            }
+            const long long x = same ? arrive[at] : leave[at] + travel(c.type, from.location, to.location);
             if (x > deadline[static_cast<std::size_t>(w)]) continue;
             const long long y = same ? std::max(leave[at], freeAt(to, x)) : freeAt(to, x);
             const std::size_t nat = (m | std::size_t{1} << w) * static_cast<std::size_t>(V) + static_cast<std::size_t>(w);
             arrive[nat] = std::min(arrive[nat], x);
             leave[nat] = std::min(leave[nat], y);
-            legEnd[nat] = std::min(legEnd[nat], j);
           }
         }
       // A subset of a makeable set is makeable (skip the visits).

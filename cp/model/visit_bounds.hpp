@@ -54,12 +54,6 @@ struct VisitRouting {
   std::vector<long long> tail;        ///< per layer: least H - tau(layer) [s] (TimeFloors::tail)
   long long floor = 0;                ///< a known horizon floor (returned when nothing is stronger)
   const std::vector<std::vector<int>>* closure = nullptr;  ///< travelClosureSeconds(in)
-  /// The model's one-leg-per-gap restriction (no legs across layers): an agent's legs lie in
-  /// distinct gaps, in order, each ending at a layer by whose time it has arrived, the first
-  /// ending at layer 1 at the earliest, and none leaving a presence before its last layer. Valid
-  /// only for the plans of the restricted search (docs/design/model.md "Restriction of the
-  /// layered formulation"), not for every plan of the mission.
-  bool oneLegPerGap = false;
 };
 
 /// The routing floor of the horizon: at least `r.floor`, and horizonMax + 1 when no cover meets

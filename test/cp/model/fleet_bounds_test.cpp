@@ -41,7 +41,6 @@ struct Checked {
   int facts = 0;    // shared-travel facts checked
   int entries = 0;  // plans whose profile entry was checked
   int otherOrder = 0;  // plans in another timepoint order than the instance's (not checked)
-  int restricted = 0;  // plans outside one leg per gap: checked against the restriction-free table
 };
 
 /// Whether the plan's times follow the instance's layer order (the bounds are per order: a
@@ -55,29 +54,6 @@ bool followsLayers(const cp::ModelInstance& in, const cp::Plan& plan) {
     REQUIRE(t);
     if (*t + 1e-9 < last) return false;
     last = *t;
-  }
-  return true;
-}
-
-/// Whether the plan lies in the one-leg-per-gap restriction of the instance's layers: every leg
-/// of an agent within one gap between consecutive layer times, at most one per gap and agent.
-/// (Plans of instances with waypoint layers, and the generator's, may have more.)
-bool oneLegPerGap(const cp::ModelInstance& in, const cp::Plan& plan) {
-  std::vector<double> times;
-  for (int k = 0; k < in.layerCount(); ++k) {
-    const int tp = in.layerOrder[static_cast<std::size_t>(k)];
-    if (tp >= in.missionTimepointCount()) return false;  // waypoint layers: not checked here
-    times.push_back(*plan.timeOf(in.timepoints[static_cast<std::size_t>(tp)]));
-  }
-  for (const auto& route : plan.agents) {
-    std::set<std::size_t> gaps;
-    for (std::size_t i = 1; i < route.stays.size(); ++i) {
-      const double dep = route.stays[i - 1].departure.value_or(route.stays[i].arrival);
-      const double arr = route.stays[i].arrival;
-      std::size_t g = 0;
-      while (g + 1 < times.size() && !(times[g] <= dep + 1e-9 && arr <= times[g + 1] + 1e-9)) ++g;
-      if (g + 1 >= times.size() || !gaps.insert(g).second) return false;
-    }
   }
   return true;
 }
@@ -136,8 +112,7 @@ void checkFleetBoundsHold(const cp::ModelInstance& in, const cp::Mission& missio
     CHECK(*t2 - *t1 + 1e-6 >= f.seconds);
     ++c.facts;
   }
-  const auto table = cp::fleetProfileTable(in, 4096, /*restrictionFree=*/!oneLegPerGap(in, plan));
-  c.restricted += !oneLegPerGap(in, plan);
+  const auto table = cp::fleetProfileTable(in);
   if (table.types.empty()) return;
   const auto perType = usedCounts(in, plan);
   std::vector<int> u;
@@ -224,8 +199,6 @@ struct Tally {
   int plans = 0;           // plans checked
   int stronger = 0;        // where the routing floor beats the time floors
   int transportFacts = 0;  // transport-travel facts checked on plan times
-  int restrictedPlans = 0;     // one-leg-per-gap plans checked against the restricted floor
-  int restrictedStronger = 0;  // where it beats the restriction-free one
 };
 
 /// The routing floor for the plan's used counts is at most its horizon (as the verifier scores it).
@@ -234,22 +207,13 @@ void checkFloorHolds(const cp::ModelInstance& in, const cp::Mission& mission, co
   REQUIRE(report.valid());
   if (!followsLayers(in, plan)) return;
   const auto pool = usedCounts(in, plan);
-  const long long routed = cp::poolHorizonFloor(in, pool, true, /*restrictionFree=*/true);
+  const long long routed = cp::poolHorizonFloor(in, pool, true);
   const long long plain = cp::poolHorizonFloor(in, pool, false);
   INFO("horizon ", report.score.horizonSeconds, ", routing floor ", routed, ", time floors ", plain);
   CHECK(routed >= plain);
   CHECK(report.score.horizonSeconds + 1e-6 >= static_cast<double>(routed));
   ++tally.plans;
   tally.stronger += routed > plain;
-  // One leg per gap (the model's restriction, without legs across layers): on plans inside it.
-  if (!in.transitLegs && oneLegPerGap(in, plan)) {
-    const long long restricted = cp::poolHorizonFloor(in, pool, true);
-    INFO("one-leg-per-gap routing floor ", restricted);
-    CHECK(restricted >= routed);
-    CHECK(report.score.horizonSeconds + 1e-6 >= static_cast<double>(restricted));
-    ++tally.restrictedPlans;
-    tally.restrictedStronger += restricted > routed;
-  }
   // Every transport-travel fact of the plan's own used counts holds on its times.
   long long budget = 1'000'000'000;
   auto timeOfLayer = [&](int k) -> std::optional<double> {
@@ -300,8 +264,7 @@ TEST_CASE("fleet bounds: hold on the enumerated optimal plans of tiny missions, 
   }
   MESSAGE(optima, " enumerated optima; ", c.facts, " shared-travel facts and ", c.entries, " profile entries checked; ",
           tally.plans, " routing floors, ", tally.stronger, " above the time floors, ", tally.transportFacts,
-          " transport-travel facts; one leg per gap: ", tally.restrictedPlans, " plans, ", tally.restrictedStronger,
-          " above the restriction-free floor");
+          " transport-travel facts");
   CHECK(tally.plans >= 20);
   CHECK(optima >= 20);
   CHECK(c.entries >= 40);
@@ -326,8 +289,7 @@ TEST_CASE("fleet bounds: hold on the bundled tiny missions' plans") {
   }
   CHECK(c.entries >= 5);
   CHECK(tally.plans >= 5);
-  MESSAGE(tally.plans, " tiny-mission plans; one leg per gap: ", tally.restrictedPlans, " plans, ",
-          tally.restrictedStronger, " with the restricted floor above the restriction-free one");
+  MESSAGE(tally.plans, " tiny-mission plans checked");
 }
 
 TEST_CASE("fleet bounds: generated missions: hold on the witness plans and beat the old root bound") {
@@ -413,34 +375,31 @@ TEST_CASE("visit routing: one carrier visits two sites in turn, two carriers in 
   CHECK(inTurn > parallel);
   // Two payloads: nothing else makes one agent serve both sites, only the routing sees it.
   const auto pool = poolOf(*in1, {{"CoyoteIII", 1}, {"Payload", 2}});
-  CHECK(cp::poolHorizonFloor(*in1, pool, true, true) == inTurn);
+  CHECK(cp::poolHorizonFloor(*in1, pool, true) == inTurn);
   CHECK(cp::poolHorizonFloor(*in1, pool, false) < parallel + 10);
   // One payload serves both: shared travel already says so; the routing floor is never lower.
   const auto lone = poolOf(*in1, {{"CoyoteIII", 1}, {"Payload", 1}});
-  CHECK(cp::poolHorizonFloor(*in1, lone, true, true) >= std::max(inTurn, cp::poolHorizonFloor(*in1, lone, false)));
+  CHECK(cp::poolHorizonFloor(*in1, lone, true) >= std::max(inTurn, cp::poolHorizonFloor(*in1, lone, false)));
   // No carrier: nobody can deliver, so no plan fits the horizon cap.
-  CHECK(cp::poolHorizonFloor(*in1, poolOf(*in1, {{"Payload", 2}}), true, true) == in1->horizonMax + 1);
+  CHECK(cp::poolHorizonFloor(*in1, poolOf(*in1, {{"Payload", 2}}), true) == in1->horizonMax + 1);
   const auto two = loadText(twoSitesInTurn(2));
   const auto in2 = instanceOf(two);
   const auto both = poolOf(*in2, {{"CoyoteIII", 2}, {"Payload", 2}});
-  CHECK(cp::poolHorizonFloor(*in2, both, true, true) == cp::poolHorizonFloor(*in2, both, false));
-  CHECK(cp::poolHorizonFloor(*in2, both, true, true) < parallel + 10);
-  CHECK(cp::poolHorizonFloor(*in2, poolOf(*in2, {{"CoyoteIII", 1}, {"Payload", 2}}), true, true) == inTurn);
+  CHECK(cp::poolHorizonFloor(*in2, both, true) == cp::poolHorizonFloor(*in2, both, false));
+  CHECK(cp::poolHorizonFloor(*in2, both, true) < parallel + 10);
+  CHECK(cp::poolHorizonFloor(*in2, poolOf(*in2, {{"CoyoteIII", 1}, {"Payload", 2}}), true) == inTurn);
   // A lone carrier gets legs across layers (exact by the lone-carrier lemma): no restriction.
   REQUIRE(in1->transitLegs);
   CHECK(cp::poolHorizonFloor(*in1, pool, true) == inTurn);
-  // With one leg per gap (model.transit-legs 0) its first leg ends at t2 at the earliest and its
-  // second at t3, whose time then bounds the arrival at B. The one-leg-per-gap variant of the
-  // floor that used this cut a valid restricted plan elsewhere (cp/model/fleet_bounds.cpp,
-  // kOneLegVisits; test/search/restricted_bound_test.cpp), so the restricted floor is the free one.
+  // With one leg per gap (model.transit-legs 0) the floor is the same: it holds for every plan.
+  // (A one-leg-per-gap variant that was higher here cut a valid restricted plan elsewhere,
+  // test/search/restricted_bound_test.cpp, and was removed.)
   search::PlannerOptions layered;
   layered.model.transitLegs = 0;
   const auto built = cp::buildModelInstance(one, layered.model);
   REQUIRE(built.instance);
   REQUIRE_FALSE(built.instance->transitLegs);
-  const long long restricted = cp::poolHorizonFloor(*built.instance, pool, true);
-  CHECK(restricted >= inTurn);
-  CHECK(cp::poolHorizonFloor(*built.instance, pool, true, true) == inTurn);
+  CHECK(cp::poolHorizonFloor(*built.instance, pool, true) == inTurn);
   // The solver's plan of the one-carrier mission respects it, and so does its root bound: at
   // least one payload (one can serve both sites in turn) and the carrier, 75 W, over inTurn.
   search::PlannerOptions options;
@@ -457,7 +416,7 @@ TEST_CASE("visit routing: one carrier visits two sites in turn, two carriers in 
   };
   const auto [solved, score] = solvedHorizon(-1);
   CHECK(score.horizonSeconds >= static_cast<double>(inTurn) - 1e-6);
-  CHECK(solvedHorizon(0).second.horizonSeconds >= static_cast<double>(restricted) - 1e-6);
+  CHECK(solvedHorizon(0).second.horizonSeconds >= static_cast<double>(inTurn) - 1e-6);
   options.model.transitLegs = -1;
   const double eBound = (solved.stats.rootBound - options.model.semantics.beta - options.model.semantics.epsilon) *
                         in1->eMaxKwh;
